@@ -1,0 +1,41 @@
+//! The one error type of the `hfdem` library.
+
+use std::path::PathBuf;
+
+/// Everything that can go wrong in the `hfdem` library, with enough context
+/// (file, line, element, field) for the user to fix the input.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// Invalid Weibull strength parameters or facet area.
+    #[error("facet strength model: {0}")]
+    Strength(#[from] hfdem_kernel::StrengthError),
+    /// Invalid cohesive law parameters.
+    #[error("cohesive law: {0}")]
+    Law(#[from] hfdem_kernel::LawError),
+    /// A command-line or scene value that is out of range.
+    #[error("invalid value for `{field}`: {reason}")]
+    InvalidValue {
+        /// The option or scene field.
+        field: String,
+        /// What is wrong with it.
+        reason: String,
+    },
+    /// Reading or writing a file failed.
+    #[error("{path}: {source}")]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The underlying error.
+        source: std::io::Error,
+    },
+}
+
+impl Error {
+    /// Wraps an I/O error with the path it concerns.
+    pub fn io(path: impl Into<PathBuf>, source: std::io::Error) -> Self {
+        Error::Io {
+            path: path.into(),
+            source,
+        }
+    }
+}

@@ -1,0 +1,33 @@
+use clap::{Parser, Subcommand};
+
+/// hfdem: hybrid finite-discrete element simulation of brittle fracture.
+#[derive(Debug, Parser)]
+#[command(version, about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Monte Carlo statistics of the Eq. (8) facet strengths (Figures 2 and 5).
+    Strengths(hfdem::strengths_command::StrengthsArgs),
+}
+
+fn main() -> std::process::ExitCode {
+    match run(Cli::parse()) {
+        Ok(()) => std::process::ExitCode::SUCCESS,
+        Err(e) => {
+            // Our errors carry their context in their own message.
+            eprintln!("error: {e}");
+            std::process::ExitCode::FAILURE
+        }
+    }
+}
+
+fn run(cli: Cli) -> anyhow::Result<()> {
+    match cli.command {
+        Command::Strengths(args) => hfdem::strengths_command::run(&args)?,
+    }
+    Ok(())
+}

@@ -1,0 +1,264 @@
+//! Invariants of the cohesive law and the strength sampler, checked by the
+//! fuzz targets in `fuzz/` and, on stable, by the replay of their corpus in
+//! `tests/tests/fuzz_corpus_replay.rs`.
+//!
+//! Inputs are raw bytes so that the fuzzer and the replay see exactly the
+//! same thing. A [`Bytes`] reader turns them into parameters: most values
+//! are mapped into physically sensible log-ranges (so that valid laws are
+//! common), and a mode byte lets some be raw `f64` bit patterns (NaN,
+//! infinities, subnormals, huge values) to probe the validation.
+
+use hfdem_kernel::{
+    BlockInput, BlockOutput, CohesiveLaw, CohesiveState, LawParams, Opening, Softening, StrengthError,
+    Traction, Weibull, WeibullParams, integrate_block,
+};
+
+/// Largest history length decoded from one input.
+pub const MAX_STEPS: usize = 256;
+/// Points per block in [`damage_monotone`].
+pub const POINTS: usize = 4;
+
+/// A little-endian reader that yields zeros once the input is exhausted.
+#[derive(Debug)]
+pub struct Bytes<'a> {
+    data: &'a [u8],
+}
+
+impl<'a> Bytes<'a> {
+    /// Reads from `data`.
+    pub fn new(data: &'a [u8]) -> Self {
+        Bytes { data }
+    }
+
+    /// True once every byte has been read.
+    pub fn is_empty(&self) -> bool {
+        self.data.is_empty()
+    }
+
+    /// The next byte (0 when exhausted).
+    pub fn u8(&mut self) -> u8 {
+        match self.data.split_first() {
+            Some((b, rest)) => {
+                self.data = rest;
+                *b
+            }
+            None => 0,
+        }
+    }
+
+    /// The next 8 bytes as `u64` (zero-padded).
+    pub fn u64(&mut self) -> u64 {
+        let mut buf = [0u8; 8];
+        for b in &mut buf {
+            *b = self.u8();
+        }
+        u64::from_le_bytes(buf)
+    }
+
+    /// A raw `f64` bit pattern.
+    pub fn raw_f64(&mut self) -> f64 {
+        f64::from_bits(self.u64())
+    }
+
+    /// A value in `[lo, hi]` spaced logarithmically (lo, hi > 0), from two bytes.
+    pub fn log_range(&mut self, lo: f64, hi: f64) -> f64 {
+        let t = f64::from(u16::from_le_bytes([self.u8(), self.u8()])) / f64::from(u16::MAX);
+        lo * (hi / lo).powf(t)
+    }
+
+    /// A value in `[-1, 1]` from two bytes.
+    pub fn signed_unit(&mut self) -> f64 {
+        f64::from(i16::from_le_bytes([self.u8(), self.u8()])) / f64::from(i16::MAX)
+    }
+
+    /// A mapped value, or a raw bit pattern when `raw`.
+    pub fn param(&mut self, raw: bool, lo: f64, hi: f64) -> f64 {
+        if raw {
+            self.raw_f64()
+        } else {
+            self.log_range(lo, hi)
+        }
+    }
+}
+
+/// Law parameters from bytes: mapped to sensible ranges, or raw where the
+/// bits of `raw_mask` say so.
+pub fn law_params(b: &mut Bytes<'_>) -> (LawParams<f64>, Softening) {
+    let raw_mask = b.u8();
+    let raw = |i: u8| raw_mask & (1 << i) != 0 && raw_mask & 0x80 != 0;
+    let params = LawParams {
+        normal_stiffness: b.param(raw(0), 1e5, 1e9),
+        shear_stiffness: b.param(raw(1), 1e5, 1e9),
+        normal_strength: b.param(raw(2), 10.0, 2000.0),
+        shear_strength: b.param(raw(3), 10.0, 2000.0),
+        normal_toughness: b.param(raw(4), 1e-3, 1.0),
+        shear_toughness: b.param(raw(5), 1e-3, 1.0),
+        exponent: if raw(6) {
+            b.raw_f64()
+        } else {
+            1.0 + 2.0 * (f64::from(b.u8()) / 255.0)
+        },
+    };
+    let softening = if b.u8() & 1 == 0 {
+        Softening::Linear
+    } else {
+        Softening::PrintedEq2
+    };
+    (params, softening)
+}
+
+/// An opening history for `POINTS` points, scaled by `scale` (mm).
+fn history(b: &mut Bytes<'_>, scale: f64) -> ([f64; POINTS], History) {
+    let mut strengths = [0.0; POINTS];
+    for s in &mut strengths {
+        *s = b.log_range(0.05, 1.5);
+    }
+    let mut steps = History::default();
+    while !b.is_empty() && steps.len < MAX_STEPS {
+        let raw = b.u8() == 0xFF;
+        let mut step = [Opening::default(); POINTS];
+        for o in &mut step {
+            *o = if raw {
+                Opening {
+                    normal: b.raw_f64(),
+                    shear1: b.raw_f64(),
+                    shear2: b.raw_f64(),
+                }
+            } else {
+                Opening {
+                    normal: scale * 3.0 * b.signed_unit(),
+                    shear1: scale * 3.0 * b.signed_unit(),
+                    shear2: scale * 3.0 * b.signed_unit(),
+                }
+            };
+        }
+        steps.items[steps.len] = step;
+        steps.len += 1;
+    }
+    (strengths, steps)
+}
+
+/// A fixed-capacity opening history of `POINTS` points (no allocation in
+/// the fuzz loop).
+#[derive(Debug)]
+pub struct History {
+    /// The steps; only the first `len` are used.
+    pub items: [[Opening<f64>; POINTS]; MAX_STEPS],
+    /// Number of steps.
+    pub len: usize,
+}
+
+impl Default for History {
+    fn default() -> Self {
+        History {
+            items: [[Opening::default(); POINTS]; MAX_STEPS],
+            len: 0,
+        }
+    }
+}
+
+/// Fuzz invariant `damage_monotone`: arbitrary law parameters and opening
+/// histories through the batch API. A law is either rejected by `new` or,
+/// for every step and point: damage never decreases and stays in [0, 1],
+/// the dissipated energy never decreases, the largest opening never
+/// decreases, no state component is NaN, no traction is NaN, and a
+/// rejected point keeps its state. Panics (which the fuzzer reports) if
+/// an invariant breaks.
+pub fn damage_monotone(data: &[u8]) {
+    let mut b = Bytes::new(data);
+    let (params, softening) = law_params(&mut b);
+    let Ok(law) = CohesiveLaw::new(params, softening) else {
+        return;
+    };
+    let limit = law.strength_limit();
+    let scale = 2.0 * params.normal_toughness / params.normal_strength;
+    let (fractions, steps) = history(&mut b, scale);
+    let strengths = fractions.map(|f| f * limit);
+    let mut old = [CohesiveState::default(); POINTS];
+    let mut new = [CohesiveState::default(); POINTS];
+    let mut traction = [Traction::default(); POINTS];
+    for step in &steps.items[..steps.len] {
+        let input = BlockInput {
+            strength: &strengths,
+            opening: step,
+            old: &old,
+        };
+        let output = BlockOutput {
+            new: &mut new,
+            traction: &mut traction,
+        };
+        let report = integrate_block(&law, input, output).expect("equal lengths");
+        assert_eq!(report.ok + report.non_finite + report.invalid_strength, POINTS);
+        for i in 0..POINTS {
+            let (o, n, t) = (&old[i], &new[i], &traction[i]);
+            assert!(
+                !n.damage.is_nan() && !n.dissipated.is_nan() && !n.max_opening.is_nan(),
+                "NaN state {n:?}"
+            );
+            assert!(n.damage >= o.damage, "damage decreased {o:?} -> {n:?}");
+            assert!((0.0..=1.0).contains(&n.damage), "damage out of [0, 1]: {n:?}");
+            assert!(
+                n.dissipated >= o.dissipated,
+                "dissipation decreased {o:?} -> {n:?}"
+            );
+            assert!(
+                n.max_opening >= o.max_opening,
+                "largest opening decreased {o:?} -> {n:?}"
+            );
+            assert!(
+                !t.normal.is_nan() && !t.shear1.is_nan() && !t.shear2.is_nan(),
+                "NaN traction {t:?}"
+            );
+            if strengths[i] > limit {
+                assert_eq!(n, o);
+            }
+        }
+        old = new;
+    }
+}
+
+/// Fuzz invariant `sampler`: arbitrary Weibull parameters, areas and random
+/// words. Either `Weibull::new` (or the area check) returns an error, or
+/// the sampled strength is finite and positive and the CDF at it lies in
+/// [0, 1].
+pub fn sampler(data: &[u8]) {
+    let mut b = Bytes::new(data);
+    let raw = b.u8();
+    let params = WeibullParams {
+        modulus: b.param(raw & 1 != 0, 0.5, 60.0),
+        scale: b.param(raw & 2 != 0, 1.0, 5000.0),
+        ref_area: b.param(raw & 4 != 0, 1e-6, 10.0),
+        area_modulus: if raw & 8 != 0 {
+            b.raw_f64()
+        } else {
+            b.signed_unit() * 40.0
+        },
+    };
+    let Ok(w) = Weibull::new(params) else {
+        return;
+    };
+    let seed = b.u64();
+    let mut areas = [0.0; 8];
+    for a in &mut areas {
+        *a = if raw & 16 != 0 {
+            b.raw_f64()
+        } else {
+            b.log_range(1e-8, 10.0)
+        };
+    }
+    let mut out = [0.0; 8];
+    match w.facet_strengths(seed, b.u64() >> 8, &areas, &mut out) {
+        Err(StrengthError::Area) => assert!(areas.iter().any(|a| !(a.is_finite() && *a > 0.0))),
+        Err(e) => assert_eq!(e, StrengthError::Range),
+        Ok(()) => {
+            for (s, a) in out.iter().zip(&areas) {
+                assert!(
+                    *s > 0.0 && s.is_finite(),
+                    "strength {s} for area {a} with {params:?}"
+                );
+                let f = w.strength_cdf(*s, *a).expect("area accepted above");
+                assert!((0.0..=1.0).contains(&f), "cdf {f}");
+            }
+        }
+    }
+}

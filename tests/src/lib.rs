@@ -1,0 +1,5 @@
+//! Verification helpers shared by the tests in `tests/tests/` and by the
+//! fuzz targets in `fuzz/` (so that the corpus replay on stable checks the
+//! same invariants as the fuzzer).
+
+pub mod invariants;

@@ -1,0 +1,138 @@
+//! Goal: invariants of the cohesive law over random valid laws and random
+//! opening histories (proptest).
+//!
+//! Setup: laws with K1 in [1e6, 1e8] N/mm^3, K2/K1 in [0.3, 3], sigma_0 in
+//! [100, 1000] MPa, tau_0/sigma_0 in [0.5, 2], toughnesses chosen so that
+//! delta_c/delta_0 lies in [2, 60] in both modes, gamma in [1, 3]; facet
+//! strengths in [0.2, 1] x the law's limit; histories through random
+//! waypoints (including closing, delta_1 < 0) in 10^4 small increments.
+//! Expected: damage never decreases and stays in [0, 1]; tractions finite;
+//! in opening, (t_n/s)^2 + (t_s/(s tau_0/sigma_0))^2 <= 1 + 1e-9 (the onset
+//! surface of the facet); dissipated energy never decreases; the work done
+//! equals recoverable plus dissipated energy to 1e-3 relative; under
+//! proportional loading the dissipated energy equals the Eq. (5)
+//! toughness G1 + Gs.
+
+use hfdem_kernel::{CohesiveLaw, CohesiveState, LawParams, Opening, Softening, Traction};
+use proptest::prelude::*;
+
+fn law_strategy() -> impl Strategy<Value = (CohesiveLaw<f64>, f64)> {
+    (
+        (6.0f64..8.0, 0.3f64..3.0, 100.0f64..1000.0, 0.5f64..2.0),
+        (2.0f64..60.0, 2.0f64..60.0, 1.0f64..3.0, 0.2f64..1.0),
+    )
+        .prop_map(
+            |((k1_exp, k_ratio, s0, t_ratio), (r1, rs, gamma, strength_fraction))| {
+                let k1 = 10f64.powf(k1_exp);
+                let k2 = k1 * k_ratio;
+                let t0 = s0 * t_ratio;
+                // delta_c/delta_0 = 2 G K / s^2 = r  =>  G = r s^2 / (2 K).
+                let params = LawParams {
+                    normal_stiffness: k1,
+                    shear_stiffness: k2,
+                    normal_strength: s0,
+                    shear_strength: t0,
+                    normal_toughness: r1 * s0 * s0 / (2.0 * k1),
+                    shear_toughness: rs * t0 * t0 / (2.0 * k2),
+                    exponent: gamma,
+                };
+                let law = CohesiveLaw::new(params, Softening::Linear).expect("valid by construction");
+                let strength = law.strength_limit() * strength_fraction;
+                (law, strength)
+            },
+        )
+}
+
+/// Waypoints in units of the facet's normal final opening, and the law.
+fn history_strategy() -> impl Strategy<Value = ((CohesiveLaw<f64>, f64), Vec<[f64; 3]>)> {
+    (
+        law_strategy(),
+        prop::collection::vec((-0.3f64..1.2, -1.0f64..1.0, -1.0f64..1.0), 1..6),
+    )
+        .prop_map(|(law, points)| {
+            let points = points.into_iter().map(|(a, b, c)| [a, b, c]).collect();
+            (law, points)
+        })
+}
+
+fn norm2(t: &Traction<f64>) -> (f64, f64) {
+    (t.normal, (t.shear1 * t.shear1 + t.shear2 * t.shear2).sqrt())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 64, .. ProptestConfig::default() })]
+
+    #[test]
+    fn random_histories_keep_invariants(((law, s), waypoints) in history_strategy()) {
+        let p = law.params();
+        let tau = s * p.shear_strength / p.normal_strength;
+        let scale = 2.0 * p.normal_toughness / s;
+        let steps = 10_000 / waypoints.len();
+        let mut state = CohesiveState::default();
+        let mut prev_o = Opening::default();
+        let mut prev_t = Traction::default();
+        let mut work = 0.0;
+        for w in &waypoints {
+            let target = Opening { normal: w[0] * scale, shear1: w[1] * scale, shear2: w[2] * scale };
+            let start = prev_o;
+            for i in 1..=steps {
+                let f = i as f64 / steps as f64;
+                let o = Opening {
+                    normal: start.normal + f * (target.normal - start.normal),
+                    shear1: start.shear1 + f * (target.shear1 - start.shear1),
+                    shear2: start.shear2 + f * (target.shear2 - start.shear2),
+                };
+                let up = law.update(s, &state, &o);
+                let (n, t) = (up.state, up.traction);
+                prop_assert!(n.damage >= state.damage && (0.0..=1.0).contains(&n.damage));
+                prop_assert!(n.dissipated >= state.dissipated);
+                prop_assert!(t.normal.is_finite() && t.shear1.is_finite() && t.shear2.is_finite());
+                if o.normal >= 0.0 {
+                    let (tn, ts) = norm2(&t);
+                    let f = (tn / s).powi(2) + (ts / tau).powi(2);
+                    prop_assert!(f <= 1.0 + 1e-9, "outside onset surface: {f}");
+                }
+                work += 0.5 * (prev_t.normal + t.normal) * (o.normal - prev_o.normal)
+                    + 0.5 * (prev_t.shear1 + t.shear1) * (o.shear1 - prev_o.shear1)
+                    + 0.5 * (prev_t.shear2 + t.shear2) * (o.shear2 - prev_o.shear2);
+                state = n;
+                prev_o = o;
+                prev_t = t;
+            }
+        }
+        let stored = law.recoverable_energy(state.damage, &prev_o);
+        let balance = work - stored - state.dissipated;
+        let size = work.abs().max(stored + state.dissipated).max(1e-3 * p.normal_toughness);
+        prop_assert!(balance.abs() <= 1e-3 * size, "work {work}, stored {stored}, dissipated {}", state.dissipated);
+    }
+
+    #[test]
+    fn proportional_loading_dissipates_mixed_toughness(
+        (law, s) in law_strategy(),
+        beta in 0.0f64..20.0,
+        angle in 0.0f64..std::f64::consts::TAU,
+        steps in 2usize..400,
+    ) {
+        let n = 1.0 / (1.0 + beta * beta).sqrt();
+        let m = beta * n;
+        let dir = Opening { normal: n, shear1: m * angle.cos(), shear2: m * angle.sin() };
+        let dc = law.final_opening(s, &dir);
+        let mut state = CohesiveState::default();
+        for i in 1..=steps {
+            let e = 1.001 * dc * i as f64 / steps as f64;
+            let o = Opening { normal: e * dir.normal, shear1: e * dir.shear1, shear2: e * dir.shear2 };
+            state = law.update(s, &state, &o).state;
+        }
+        prop_assert_eq!(state.damage, 1.0);
+        let toughness = law.mixed_toughness(s, &dir);
+        prop_assert!((state.dissipated - toughness).abs() <= 1e-9 * toughness,
+            "dissipated {} vs toughness {}", state.dissipated, toughness);
+        // Eq. (5) holds for the toughness split into its modes (Eq. 6).
+        let p = law.params();
+        let k_eff = p.normal_stiffness * n * n + p.shear_stiffness * m * m;
+        let g1 = toughness * p.normal_stiffness * n * n / k_eff;
+        let gs = toughness * p.shear_stiffness * m * m / k_eff;
+        let crit = (g1 / p.normal_toughness).powf(p.exponent) + (gs / p.shear_toughness).powf(p.exponent);
+        prop_assert!((crit - 1.0).abs() < 1e-9, "criterion {}", crit);
+    }
+}
