@@ -20,6 +20,46 @@ pub enum Error {
         /// What is wrong with it.
         reason: String,
     },
+    /// A mesh that cannot be used: names the element (tet, node or facet)
+    /// and what is wrong with it.
+    #[error("mesh: {element}: {reason}")]
+    Mesh {
+        /// The element, node or facet concerned (0-based ids, or file tags).
+        element: String,
+        /// What is wrong with it.
+        reason: String,
+    },
+    /// A mesh file that cannot be read: names the file and line.
+    #[error("{path}:{line}: {reason}")]
+    MeshFile {
+        /// The file.
+        path: PathBuf,
+        /// The 1-based line number (0 if not known).
+        line: usize,
+        /// What is wrong.
+        reason: String,
+    },
+    /// A scene file that cannot be used: names the file, line and field.
+    #[error("{path}:{line}: {reason}")]
+    SceneFile {
+        /// The file.
+        path: PathBuf,
+        /// The 1-based line number (0 if not known).
+        line: usize,
+        /// What is wrong.
+        reason: String,
+    },
+    /// The explicit loop went unstable or produced non-finite values; the
+    /// run stopped before writing them.
+    #[error("run unstable at step {step} (t = {time:.6e} s): {reason}")]
+    Unstable {
+        /// Step number.
+        step: u64,
+        /// Simulated time (s).
+        time: f64,
+        /// Diagnostic.
+        reason: String,
+    },
     /// Reading or writing a file failed.
     #[error("{path}: {source}")]
     Io {

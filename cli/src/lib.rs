@@ -4,7 +4,21 @@
 //! scene -> mesh -> insertion -> strengths -> explicit loop -> outputs/studies.
 //! The cohesive point law itself lives in the `hfdem-kernel` crate.
 
+pub mod cohesive;
 pub mod error;
+pub mod explicit;
+pub mod fragments;
+pub mod gmsh;
+pub mod insertion;
+pub mod mesh;
+pub mod mesh_command;
+pub mod output;
+pub mod run;
+pub mod run_command;
+pub mod scene;
+pub mod solid;
+pub mod strength;
 pub mod strengths_command;
+pub mod vtu;
 
 pub use error::Error;

@@ -10,8 +10,12 @@ struct Cli {
 
 #[derive(Debug, Subcommand)]
 enum Command {
+    /// Direct tension run on a scene (default: the paper's specimen, Case 1).
+    Run(hfdem::run_command::RunArgs),
     /// Monte Carlo statistics of the Eq. (8) facet strengths (Figures 2 and 5).
     Strengths(hfdem::strengths_command::StrengthsArgs),
+    /// Build or import a tetrahedral mesh and report its Table 2 statistics.
+    Mesh(hfdem::mesh_command::MeshArgs),
 }
 
 fn main() -> std::process::ExitCode {
@@ -27,7 +31,9 @@ fn main() -> std::process::ExitCode {
 
 fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
+        Command::Run(args) => hfdem::run_command::execute(&args)?,
         Command::Strengths(args) => hfdem::strengths_command::run(&args)?,
+        Command::Mesh(args) => hfdem::mesh_command::run(&args)?,
     }
     Ok(())
 }

@@ -483,6 +483,32 @@ impl<T: Real> CohesiveLaw<T> {
     /// unchanged, return zero traction and are reported in `status`.
     #[inline]
     pub fn update(&self, strength: T, old: &CohesiveState<T>, opening: &Opening<T>) -> Update<T> {
+        let (d1, ds) = self.pure_onsets(strength);
+        let onset_min = d1.min(ds);
+        // Fast path: an undamaged point of admissible strength below the
+        // smallest possible onset (Eq. 3 lies between delta_1^0 and
+        // delta_s^0) stays elastic. NaN or infinite openings fail the
+        // comparison and reach the checks below (the normal explicitly:
+        // the Macaulay bracket would turn a NaN into 0); so do huge
+        // openings whose square overflows.
+        let dn = opening.normal.max(T::ZERO);
+        let de2 = dn * dn + opening.shear1 * opening.shear1 + opening.shear2 * opening.shear2;
+        if de2 < onset_min * onset_min
+            && opening.normal.is_finite()
+            && old.damage <= T::ZERO
+            && old.max_opening < onset_min
+            && strength <= self.strength_limit
+            && strength >= self.min_strength
+        {
+            return Update {
+                traction: self.traction_at(T::ZERO, opening),
+                state: CohesiveState {
+                    max_opening: old.max_opening.max(de2.sqrt()),
+                    ..*old
+                },
+                status: PointStatus::Ok,
+            };
+        }
         let finite = opening.normal.is_finite() && opening.shear1.is_finite() && opening.shear2.is_finite();
         if !finite {
             return Update {
@@ -496,24 +522,6 @@ impl<T: Real> CohesiveLaw<T> {
                 traction: Traction::default(),
                 state: *old,
                 status: PointStatus::InvalidStrength,
-            };
-        }
-        let (d1, ds) = self.pure_onsets(strength);
-        let onset_min = d1.min(ds);
-        // Fast path: an undamaged point below the smallest possible onset
-        // (Eq. 3 lies between delta_1^0 and delta_s^0) stays elastic. The
-        // squared opening is finite here unless the opening is huge, in
-        // which case the scaled slow path below handles it.
-        let dn = opening.normal.max(T::ZERO);
-        let de2 = dn * dn + opening.shear1 * opening.shear1 + opening.shear2 * opening.shear2;
-        if old.damage <= T::ZERO && old.max_opening < onset_min && de2 < onset_min * onset_min {
-            return Update {
-                traction: self.traction_at(T::ZERO, opening),
-                state: CohesiveState {
-                    max_opening: old.max_opening.max(de2.sqrt()),
-                    ..*old
-                },
-                status: PointStatus::Ok,
             };
         }
         let (n, m, de) = Self::direction(opening);
@@ -784,6 +792,18 @@ mod tests {
     #[test]
     fn rejected_points_keep_state_works() {
         let law = paper();
+        // From the virgin state too, where the elastic fast path applies.
+        let fresh = CohesiveState::default();
+        for o in [
+            normal(f64::NAN),
+            normal(f64::NEG_INFINITY),
+            Opening {
+                shear1: f64::NAN,
+                ..normal(0.0)
+            },
+        ] {
+            assert_eq!(law.update(440.0, &fresh, &o).status, PointStatus::NonFinite);
+        }
         let st = CohesiveState {
             max_opening: 2e-5,
             damage: 0.3,

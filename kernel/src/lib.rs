@@ -23,7 +23,8 @@
 //! ```
 
 #![no_std]
-#![forbid(unsafe_code)]
+#![cfg_attr(not(feature = "capi"), forbid(unsafe_code))]
+#![cfg_attr(feature = "capi", deny(unsafe_code))]
 #![warn(missing_docs)]
 #![warn(clippy::std_instead_of_core, clippy::alloc_instead_of_core)]
 
@@ -31,6 +32,8 @@
 extern crate std;
 
 pub mod block;
+#[cfg(feature = "capi")]
+pub mod ffi;
 pub mod law;
 pub mod real;
 pub mod strength;

@@ -1,0 +1,407 @@
+//! Zero-thickness six-node cohesive elements (COH3D6-like) tying two tet
+//! faces: the discrete half of HFDEM.
+//!
+//! The local frame comes from the *current* mid-surface of the two faces
+//! (normal from A to B, first tangent along the first edge), so a rigid
+//! rotation opens nothing. The opening at a point is the jump `u_B - u_A`
+//! expressed in that frame; the point law is the kernel's
+//! [`hfdem_kernel::CohesiveLaw`], called through its batch entry point.
+
+use hfdem_kernel::{BlockInput, BlockOutput, CohesiveLaw, CohesiveState, Opening, Traction, integrate_block};
+
+use crate::scene::Integration;
+use crate::solid::{cross, dot};
+
+/// Integration points per facet (both rules).
+pub const POINTS: usize = 3;
+
+/// Elements per batch call of the kernel.
+pub const BLOCK: usize = 16;
+
+/// Orthonormal frame of a facet: normal (A to B) and two tangents.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Frame {
+    /// Unit normal.
+    pub n: [f64; 3],
+    /// First unit tangent.
+    pub t1: [f64; 3],
+    /// Second unit tangent, `n x t1`.
+    pub t2: [f64; 3],
+}
+
+impl Frame {
+    /// Frame of the triangle `x` (counter-clockwise seen from B).
+    #[inline(always)]
+    pub fn of_triangle(x: &[[f64; 3]; 3]) -> Self {
+        let e1 = [x[1][0] - x[0][0], x[1][1] - x[0][1], x[1][2] - x[0][2]];
+        let e2 = [x[2][0] - x[0][0], x[2][1] - x[0][1], x[2][2] - x[0][2]];
+        let n = cross(e1, e2);
+        let inv_n = 1.0 / dot(n, n).sqrt();
+        let inv_t = 1.0 / dot(e1, e1).sqrt();
+        let n = n.map(|v| v * inv_n);
+        let t1 = e1.map(|v| v * inv_t);
+        Frame {
+            n,
+            t1,
+            t2: cross(n, t1),
+        }
+    }
+
+    /// Global jump to local opening.
+    #[inline(always)]
+    pub fn local(&self, d: [f64; 3]) -> Opening<f64> {
+        Opening {
+            normal: dot(d, self.n),
+            shear1: dot(d, self.t1),
+            shear2: dot(d, self.t2),
+        }
+    }
+
+    /// Local traction to global.
+    #[inline(always)]
+    pub fn global(&self, t: &Traction<f64>) -> [f64; 3] {
+        [0, 1, 2].map(|i| t.normal * self.n[i] + t.shear1 * self.t1[i] + t.shear2 * self.t2[i])
+    }
+}
+
+/// Shape functions of the 3-point Gauss rule at its points: point `g` has
+/// weight 2/3 at node `g` and 1/6 at the other two.
+const GAUSS: [[f64; 3]; 3] = [
+    [2.0 / 3.0, 1.0 / 6.0, 1.0 / 6.0],
+    [1.0 / 6.0, 2.0 / 3.0, 1.0 / 6.0],
+    [1.0 / 6.0, 1.0 / 6.0, 2.0 / 3.0],
+];
+
+/// The cohesive elements of a model, structure of arrays.
+#[derive(Debug, Clone)]
+pub struct Cohesive {
+    /// `[a0, a1, a2, b0, b1, b2]`: `b_k` coincides with `a_k` initially.
+    pub nodes: Vec<[u32; 6]>,
+    /// Reference positions of the three node pairs (mm).
+    pub x0: Vec<[[f64; 3]; 3]>,
+    /// Weight of each integration point: reference area / 3 (mm^2).
+    pub weight: Vec<f64>,
+    /// Normal strength of each integration point (its facet's, MPa).
+    pub strength: Vec<f64>,
+    /// Kernel state of each integration point.
+    pub state: Vec<CohesiveState<f64>>,
+    /// Index of each element in the mesh's cohesive list.
+    pub source: Vec<u32>,
+    /// Rule.
+    pub integration: Integration,
+}
+
+/// Energies of a set of cohesive elements (N mm).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct CohesiveEnergy {
+    /// Recoverable elastic energy, penalty contact included.
+    pub elastic: f64,
+    /// Dissipated energy.
+    pub dissipated: f64,
+}
+
+/// Counters from one force evaluation.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct CohesiveCounts {
+    /// Points the kernel did not integrate (non-finite opening).
+    pub rejected: usize,
+}
+
+impl Cohesive {
+    /// Number of elements.
+    pub fn len(&self) -> usize {
+        self.nodes.len()
+    }
+
+    /// True if there are none.
+    pub fn is_empty(&self) -> bool {
+        self.nodes.is_empty()
+    }
+
+    /// Element `e` has failed: every integration point has D = 1.
+    pub fn failed(&self, e: usize) -> bool {
+        self.state[POINTS * e..POINTS * (e + 1)]
+            .iter()
+            .all(|s| s.is_failed())
+    }
+
+    /// Element `e` is damaged: some integration point has D > 0.
+    pub fn damaged(&self, e: usize) -> bool {
+        self.state[POINTS * e..POINTS * (e + 1)]
+            .iter()
+            .any(|s| s.damage > 0.0)
+    }
+
+    /// Largest damage of element `e`.
+    pub fn damage(&self, e: usize) -> f64 {
+        self.state[POINTS * e..POINTS * (e + 1)]
+            .iter()
+            .map(|s| s.damage)
+            .fold(0.0, f64::max)
+    }
+}
+
+/// Internal (resisting) forces of the elements of `chunk` at
+/// displacements `u`, added to the node forces `force` in element order,
+/// updating their states; with `energy`, also their energies.
+///
+/// Eq. (1) with the kernel's Eqs. (2)-(6) at each integration point: the
+/// internal (resisting) force of a point traction `t` is `+w t` on B and
+/// `-w t` on A, `w` = area/3 (the traction pulls B back towards A).
+///
+/// Elastic fast path: an element whose points are all undamaged and whose
+/// point jumps are all shorter than the smallest possible onset opening
+/// (`min(delta_1^0, delta_s^0)` of its strength) is linear: its traction
+/// is `K2 d + (K1 - K2)(d.n) n` (just `K d` when K1 = K2, no frame at all),
+/// exactly what the kernel returns there. The kernel is called, through
+/// its batch entry point, only for the other elements. On the fast path
+/// the kernel's `max_opening` is left at its last value: it is below the
+/// smallest onset, so no damage can follow from it either way.
+pub fn forces(
+    law: &CohesiveLaw<f64>,
+    chunk: CohesiveChunk<'_>,
+    u: &[[f64; 3]],
+    mut force: NodeForces<'_>,
+    energy: bool,
+) -> (CohesiveEnergy, CohesiveCounts) {
+    let p = law.params();
+    let (k1, k2) = (p.normal_stiffness, p.shear_stiffness);
+    let isotropic = k1 == k2;
+    let (on1, ons) = law.pure_onsets(1.0);
+    let onset_per_strength = on1.min(ons);
+    let mut out = CohesiveEnergy::default();
+    let mut counts = CohesiveCounts::default();
+    let n = chunk.nodes.len();
+    let mut start = 0;
+    // Scratch for the elements that need the kernel.
+    let mut slow = [0usize; BLOCK];
+    let mut frames = [Frame::default(); BLOCK];
+    let mut strength = [0.0; BLOCK * POINTS];
+    let mut opening = [Opening::default(); BLOCK * POINTS];
+    let mut old = [CohesiveState::default(); BLOCK * POINTS];
+    let mut new = [CohesiveState::default(); BLOCK * POINTS];
+    let mut traction = [Traction::default(); BLOCK * POINTS];
+    while start < n {
+        let end = (start + BLOCK).min(n);
+        let mut n_slow = 0;
+        for e in start..end {
+            let nodes = &chunk.nodes[e];
+            let ua = [0, 1, 2].map(|j| u[nodes[j] as usize]);
+            let ub = [3, 4, 5].map(|j| u[nodes[j] as usize]);
+            let jump = [0, 1, 2].map(|j| [0, 1, 2].map(|i| ub[j][i] - ua[j][i]));
+            let d = match chunk.integration {
+                Integration::Nodal => jump,
+                Integration::Gauss => [0, 1, 2].map(|g| {
+                    let w = GAUSS[g];
+                    [0, 1, 2].map(|i| w[0] * jump[0][i] + w[1] * jump[1][i] + w[2] * jump[2][i])
+                }),
+            };
+            let states = &chunk.state[POINTS * e..POINTS * (e + 1)];
+            let limit = chunk.strength[POINTS * e] * onset_per_strength;
+            let limit2 = limit * limit;
+            let linear = (0..POINTS).all(|g| {
+                states[g].damage <= 0.0 && states[g].max_opening < limit && dot(d[g], d[g]) < limit2
+            });
+            let w = chunk.weight[e];
+            if linear {
+                let normal = if isotropic {
+                    [0.0; 3]
+                } else {
+                    let x0 = &chunk.x0[e];
+                    let mid = [0, 1, 2].map(|j| [0, 1, 2].map(|i| x0[j][i] + 0.5 * (ua[j][i] + ub[j][i])));
+                    Frame::of_triangle(&mid).n
+                };
+                let t = if isotropic {
+                    d.map(|dg| dg.map(|x| k1 * x))
+                } else {
+                    d.map(|dg| {
+                        let dn = dot(dg, normal);
+                        [0, 1, 2].map(|i| k2 * dg[i] + (k1 - k2) * dn * normal[i])
+                    })
+                };
+                force.add(nodes, &spread(chunk.integration, w, &t));
+                if energy {
+                    for g in 0..POINTS {
+                        let dn = dot(d[g], normal);
+                        out.elastic += w * 0.5 * (k2 * dot(d[g], d[g]) + (k1 - k2) * dn * dn);
+                        out.dissipated += w * states[g].dissipated;
+                    }
+                }
+                continue;
+            }
+            let x0 = &chunk.x0[e];
+            let mid = [0, 1, 2].map(|j| [0, 1, 2].map(|i| x0[j][i] + 0.5 * (ua[j][i] + ub[j][i])));
+            let frame = Frame::of_triangle(&mid);
+            for g in 0..POINTS {
+                let q = POINTS * n_slow + g;
+                opening[q] = frame.local(d[g]);
+                strength[q] = chunk.strength[POINTS * e + g];
+                old[q] = states[g];
+            }
+            frames[n_slow] = frame;
+            slow[n_slow] = e;
+            n_slow += 1;
+        }
+        if n_slow > 0 {
+            let q = POINTS * n_slow;
+            let input = BlockInput {
+                strength: &strength[..q],
+                opening: &opening[..q],
+                old: &old[..q],
+            };
+            let output = BlockOutput {
+                new: &mut new[..q],
+                traction: &mut traction[..q],
+            };
+            if let Ok(r) = integrate_block(law, input, output) {
+                counts.rejected += r.non_finite + r.invalid_strength;
+            }
+            for (k, e) in slow[..n_slow].iter().enumerate() {
+                let e = *e;
+                let w = chunk.weight[e];
+                let frame = &frames[k];
+                let t = [0, 1, 2].map(|g| frame.global(&traction[POINTS * k + g]));
+                force.add(&chunk.nodes[e], &spread(chunk.integration, w, &t));
+                for g in 0..POINTS {
+                    let st = new[POINTS * k + g];
+                    chunk.state[POINTS * e + g] = st;
+                    if energy {
+                        out.elastic += w * law.recoverable_energy(st.damage, &opening[POINTS * k + g]);
+                        out.dissipated += w * st.dissipated;
+                    }
+                }
+            }
+        }
+        start = end;
+    }
+    (out, counts)
+}
+
+/// Point tractions `t` (global) to the six node forces: nodal rule, pair
+/// `k` takes point `k`; Gauss rule, pair `k` takes `sum_g N_k(g) t_g`.
+#[inline(always)]
+fn spread(integration: Integration, w: f64, t: &[[f64; 3]; 3]) -> [[f64; 3]; 6] {
+    let mut f = [[0.0; 3]; 6];
+    for j in 0..3 {
+        let tj = match integration {
+            Integration::Nodal => t[j],
+            Integration::Gauss => {
+                [0, 1, 2].map(|i| GAUSS[0][j] * t[0][i] + GAUSS[1][j] * t[1][i] + GAUSS[2][j] * t[2][i])
+            }
+        };
+        f[j] = tj.map(|v| -w * v);
+        f[3 + j] = tj.map(|v| w * v);
+    }
+    f
+}
+
+/// Node forces being assembled: a slice of the model's force array that
+/// starts at node `offset` (the nodes a parallel part owns, or all).
+#[derive(Debug)]
+pub struct NodeForces<'a> {
+    /// Forces of nodes `offset..offset + f.len()` (N).
+    pub f: &'a mut [[f64; 3]],
+    /// First node of `f`.
+    pub offset: u32,
+}
+
+impl NodeForces<'_> {
+    /// Adds `values[k]` to node `nodes[k]`, in order.
+    #[inline(always)]
+    pub fn add<const N: usize>(&mut self, nodes: &[u32; N], values: &[[f64; 3]; N]) {
+        for (v, x) in nodes.iter().zip(values) {
+            let f = &mut self.f[(v - self.offset) as usize];
+            f[0] += x[0];
+            f[1] += x[1];
+            f[2] += x[2];
+        }
+    }
+}
+
+/// A contiguous range of cohesive elements, borrowed for one force
+/// evaluation (the unit of parallel work).
+#[derive(Debug)]
+pub struct CohesiveChunk<'a> {
+    /// Node ids.
+    pub nodes: &'a [[u32; 6]],
+    /// Reference positions.
+    pub x0: &'a [[[f64; 3]; 3]],
+    /// Point weights.
+    pub weight: &'a [f64],
+    /// Point strengths (3 per element).
+    pub strength: &'a [f64],
+    /// Point states (3 per element).
+    pub state: &'a mut [CohesiveState<f64>],
+    /// Rule.
+    pub integration: Integration,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use hfdem_kernel::{LawParams, Softening};
+
+    fn one(integration: Integration) -> Cohesive {
+        Cohesive {
+            nodes: vec![[0, 1, 2, 3, 4, 5]],
+            x0: vec![[[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]],
+            weight: vec![0.5 / 3.0],
+            strength: vec![440.0; 3],
+            state: vec![CohesiveState::default(); 3],
+            source: vec![0],
+            integration,
+        }
+    }
+
+    fn eval(c: &mut Cohesive, u: &[[f64; 3]]) -> [[f64; 3]; 6] {
+        let law = CohesiveLaw::new(LawParams::PAPER, Softening::Linear).unwrap();
+        let mut f = [[0.0; 3]; 6];
+        let chunk = CohesiveChunk {
+            nodes: &c.nodes,
+            x0: &c.x0,
+            weight: &c.weight,
+            strength: &c.strength,
+            state: &mut c.state,
+            integration: c.integration,
+        };
+        forces(&law, chunk, u, NodeForces { f: &mut f, offset: 0 }, false);
+        f
+    }
+
+    #[test]
+    fn rigid_rotation_opens_nothing_works() {
+        for rule in [Integration::Nodal, Integration::Gauss] {
+            let mut c = one(rule);
+            // Rotate both faces by 30 degrees about x: u = R x - x.
+            let (s, co) = (0.5f64, 0.75f64.sqrt());
+            let rot = |p: [f64; 3]| [p[0], co * p[1] - s * p[2], s * p[1] + co * p[2]];
+            let x = c.x0[0];
+            let u: Vec<[f64; 3]> = (0..6)
+                .map(|k| {
+                    let p = x[k % 3];
+                    let r = rot(p);
+                    [r[0] - p[0], r[1] - p[1], r[2] - p[2]]
+                })
+                .collect();
+            let f = eval(&mut c, &u);
+            assert!(f.iter().flatten().all(|v| v.abs() < 1e-9), "{rule:?}: {f:?}");
+        }
+    }
+
+    #[test]
+    fn uniform_opening_gives_uniform_traction_works() {
+        for rule in [Integration::Nodal, Integration::Gauss] {
+            let mut c = one(rule);
+            let d = 1e-6;
+            let mut u = vec![[0.0; 3]; 6];
+            for node in u.iter_mut().skip(3) {
+                node[2] = d;
+            }
+            let f = eval(&mut c, &u);
+            // Total internal (resisting) force on B: +K1 d A, shared equally.
+            let total: f64 = f[3..].iter().map(|v| v[2]).sum();
+            assert!((total - 4.6e7 * d * 0.5).abs() < 1e-9, "{total}");
+            assert!((f[3][2] - f[4][2]).abs() < 1e-12 && (f[0][2] + f[3][2]).abs() < 1e-12);
+        }
+    }
+}

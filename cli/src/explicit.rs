@@ -1,0 +1,592 @@
+//! The explicit loop: lumped mass, central differences (velocity Verlet),
+//! the paper's boundary conditions, and the energy account.
+//!
+//! The model is cut into a fixed number of *parts* (set by the mesh size,
+//! never by the thread count): contiguous ranges of tets that own a
+//! contiguous range of nodes. A part's tets and cohesive elements that
+//! touch only its own nodes are assembled in parallel with the other
+//! parts, each into its own slice of the force array; the elements that
+//! cross parts are assembled afterwards, in a fixed order. Every node's
+//! force is therefore summed in the same order on any number of threads,
+//! and the result is bitwise the same. Sums over the model (reactions,
+//! energies) are taken per part and then in part order.
+
+use hfdem_kernel::{CohesiveLaw, CohesiveState};
+use rayon::prelude::*;
+
+use crate::Error;
+use crate::cohesive::{self, Cohesive, CohesiveChunk, NodeForces, POINTS};
+use crate::insertion::CohesiveMesh;
+use crate::scene::Integration;
+use crate::solid::{self, Elastic, TetGeometry};
+
+/// Nodes per parallel task in the node update (fixed).
+pub const CHUNK: usize = 2048;
+
+/// Tets per part (about; fixed, so results do not depend on threads).
+pub const PART_TETS: usize = 320;
+
+/// A contiguous range of tets and the nodes they own, with the cohesive
+/// elements that touch only those nodes.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Part {
+    /// Tets.
+    pub tets: std::ops::Range<usize>,
+    /// Nodes owned.
+    pub nodes: std::ops::Range<usize>,
+    /// Cohesive elements (model order).
+    pub cohesive: std::ops::Range<usize>,
+}
+
+/// Boundary-condition flags of a node.
+pub mod bc {
+    /// u_x = 0.
+    pub const FIX_X: u8 = 1;
+    /// u_y = 0.
+    pub const FIX_Y: u8 = 2;
+    /// u_z = 0.
+    pub const FIX_Z: u8 = 4;
+    /// v_z prescribed (the loaded top face).
+    pub const DRIVE_Z: u8 = 8;
+}
+
+/// The mechanical model: nodes, tets, cohesive elements and their
+/// connectivity, laid out for the explicit loop.
+#[derive(Debug, Clone)]
+pub struct Model {
+    /// Reference node positions (mm).
+    pub x0: Vec<[f64; 3]>,
+    /// Lumped nodal mass (tonne).
+    pub mass: Vec<f64>,
+    /// 1/mass, 0 for massless nodes.
+    pub inv_mass: Vec<f64>,
+    /// Boundary-condition flags ([`bc`]).
+    pub bc: Vec<u8>,
+    /// Displacement (mm).
+    pub u: Vec<[f64; 3]>,
+    /// Velocity at the last half step (mm/s).
+    pub v: Vec<[f64; 3]>,
+    /// Tet corners.
+    pub tets: Vec<[u32; 4]>,
+    /// Tet geometry.
+    pub geo: Vec<TetGeometry>,
+    /// Bulk material.
+    pub elastic: Elastic,
+    /// Cohesive elements.
+    pub cohesive: Cohesive,
+    /// The point law.
+    pub law: CohesiveLaw<f64>,
+    /// Internal (resisting) node forces of the last evaluation (N).
+    pub force: Vec<[f64; 3]>,
+    /// Parallel parts.
+    pub parts: Vec<Part>,
+    /// Tets that use nodes of another part (assembled after the parts).
+    pub cross_tets: Vec<u32>,
+    /// Cohesive elements `cross_cohesive..` touch several parts.
+    pub cross_cohesive: usize,
+    /// Nodes of the loaded top face (z = Lz).
+    pub top: Vec<u32>,
+    /// Nodes of the supported bottom face (z = 0).
+    pub bottom: Vec<u32>,
+    /// Specimen size (mm).
+    pub size: [f64; 3],
+}
+
+/// Energies of the model at one instant (N mm).
+#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize)]
+pub struct Energy {
+    /// Strain energy of the tets.
+    pub tets: f64,
+    /// Recoverable energy of the cohesive elements.
+    pub cohesive: f64,
+    /// Kinetic energy.
+    pub kinetic: f64,
+    /// Dissipated by cohesive damage.
+    pub dissipated: f64,
+}
+
+impl Energy {
+    /// Everything stored or dissipated.
+    pub fn total(&self) -> f64 {
+        self.tets + self.cohesive + self.kinetic + self.dissipated
+    }
+}
+
+/// Inputs of [`Model::new`] besides the mesh.
+#[derive(Debug, Clone, Copy)]
+pub struct ModelSpec<'a> {
+    /// Bulk material.
+    pub elastic: Elastic,
+    /// Point law.
+    pub law: CohesiveLaw<f64>,
+    /// Normal strength of each cohesive element (MPa), already capped to the law's limit.
+    pub strength: &'a [f64],
+    /// Facet rule.
+    pub integration: Integration,
+}
+
+impl Model {
+    /// Builds the model of `mesh`: geometry, lumped masses, boundary
+    /// conditions of Section 3.1 (bottom u_z = 0; the bottom node nearest
+    /// the origin pinned in x and y and the one nearest (Lx, 0, 0) in y,
+    /// the fewest constraints that remove the rigid-body modes; top v_z
+    /// prescribed), and the parallel parts.
+    pub fn new(mesh: &CohesiveMesh, spec: ModelSpec<'_>) -> Result<Self, Error> {
+        let n = mesh.nodes.len();
+        if spec.strength.len() != mesh.cohesive.len() {
+            return Err(Error::InvalidValue {
+                field: "strengths".into(),
+                reason: format!(
+                    "{} strengths for {} cohesive elements",
+                    spec.strength.len(),
+                    mesh.cohesive.len()
+                ),
+            });
+        }
+        let mut geo = Vec::with_capacity(mesh.tets.len());
+        let mut mass = vec![0.0; n];
+        for (t, tet) in mesh.tets.iter().enumerate() {
+            let g = TetGeometry::new(t, tet.map(|v| mesh.nodes[v as usize]))?;
+            for v in tet {
+                mass[*v as usize] += spec.elastic.density * g.volume / 4.0;
+            }
+            geo.push(g);
+        }
+        let inv_mass = mass
+            .iter()
+            .map(|m| if *m > 0.0 { 1.0 / m } else { 0.0 })
+            .collect();
+        // Bounding box.
+        let mut lo = [f64::INFINITY; 3];
+        let mut hi = [f64::NEG_INFINITY; 3];
+        for p in &mesh.nodes {
+            for i in 0..3 {
+                lo[i] = lo[i].min(p[i]);
+                hi[i] = hi[i].max(p[i]);
+            }
+        }
+        let size = [0, 1, 2].map(|i| hi[i] - lo[i]);
+        let tol = 1e-9 * size.iter().fold(0.0f64, |a, b| a.max(*b));
+        let mut bcf = vec![0u8; n];
+        let mut top = Vec::new();
+        let mut bottom = Vec::new();
+        for (i, p) in mesh.nodes.iter().enumerate() {
+            if (p[2] - lo[2]).abs() <= tol {
+                bcf[i] |= bc::FIX_Z;
+                bottom.push(i as u32);
+            } else if (p[2] - hi[2]).abs() <= tol {
+                bcf[i] |= bc::DRIVE_Z;
+                top.push(i as u32);
+            }
+        }
+        if bottom.is_empty() || top.is_empty() {
+            return Err(Error::Mesh {
+                element: "mesh".into(),
+                reason: "no nodes on the bottom or top face".into(),
+            });
+        }
+        let nearest = |target: [f64; 3]| {
+            bottom
+                .iter()
+                .copied()
+                .min_by(|a, b| {
+                    let d = |v: u32| {
+                        let p = mesh.nodes[v as usize];
+                        (p[0] - target[0]).powi(2) + (p[1] - target[1]).powi(2)
+                    };
+                    d(*a).total_cmp(&d(*b)).then(a.cmp(b))
+                })
+                .unwrap_or(0)
+        };
+        let pin = nearest(lo);
+        let roller = nearest([hi[0], lo[1], lo[2]]);
+        bcf[pin as usize] |= bc::FIX_X | bc::FIX_Y;
+        bcf[roller as usize] |= bc::FIX_Y;
+        // Parts: contiguous tet ranges; node i belongs to the part of the
+        // first tet that uses it (insertion numbers nodes by first use, so
+        // these are contiguous ranges, checked below).
+        let n_tets = mesh.tets.len();
+        let n_parts = n_tets.div_ceil(PART_TETS).max(1);
+        let mut owner = vec![u32::MAX; n];
+        let mut parts = Vec::with_capacity(n_parts);
+        let mut cross_tets = Vec::new();
+        let mut node_start = 0;
+        for p in 0..n_parts {
+            let tets = p * n_tets / n_parts..(p + 1) * n_tets / n_parts;
+            for t in tets.clone() {
+                let mut own = true;
+                for v in mesh.tets[t] {
+                    let o = &mut owner[v as usize];
+                    if *o == u32::MAX {
+                        *o = p as u32;
+                    }
+                    own &= *o == p as u32;
+                }
+                if !own {
+                    cross_tets.push(t as u32);
+                }
+            }
+            let node_end = (node_start..n).find(|i| owner[*i] != p as u32).unwrap_or(n);
+            parts.push(Part {
+                tets,
+                nodes: node_start..node_end,
+                cohesive: 0..0,
+            });
+            node_start = node_end;
+        }
+        if node_start != n || owner.contains(&u32::MAX) {
+            return Err(Error::Mesh {
+                element: "mesh".into(),
+                reason: "nodes are not numbered by first use in tet order (or some are unused)".into(),
+            });
+        }
+        // Cohesive elements in structure-of-arrays form, grouped by part
+        // (elements crossing parts last), keeping mesh order within a group.
+        let m = mesh.cohesive.len();
+        let group = |c: &crate::insertion::CohesiveElement| {
+            let p = owner[c.nodes_a[0] as usize];
+            let all = c
+                .nodes_a
+                .iter()
+                .chain(&c.nodes_b)
+                .all(|v| owner[*v as usize] == p);
+            if all { p as usize } else { n_parts }
+        };
+        let mut order: Vec<u32> = (0..m as u32).collect();
+        order.sort_by_key(|e| (group(&mesh.cohesive[*e as usize]), *e));
+        let mut cohesive = Cohesive {
+            nodes: Vec::with_capacity(m),
+            x0: Vec::with_capacity(m),
+            weight: Vec::with_capacity(m),
+            strength: Vec::with_capacity(POINTS * m),
+            state: vec![Default::default(); POINTS * m],
+            source: order.clone(),
+            integration: spec.integration,
+        };
+        let mut counts = vec![0usize; n_parts + 1];
+        for e in &order {
+            let c = &mesh.cohesive[*e as usize];
+            counts[group(c)] += 1;
+            let a = c.nodes_a;
+            let b = c.nodes_b;
+            cohesive.nodes.push([a[0], a[1], a[2], b[0], b[1], b[2]]);
+            cohesive.x0.push(a.map(|v| mesh.nodes[v as usize]));
+            cohesive.weight.push(c.area / 3.0);
+            cohesive.strength.extend([spec.strength[*e as usize]; POINTS]);
+        }
+        let mut start = 0;
+        for (part, count) in parts.iter_mut().zip(&counts) {
+            part.cohesive = start..start + count;
+            start += count;
+        }
+        Ok(Model {
+            x0: mesh.nodes.clone(),
+            mass,
+            inv_mass,
+            bc: bcf,
+            u: vec![[0.0; 3]; n],
+            v: vec![[0.0; 3]; n],
+            tets: mesh.tets.clone(),
+            geo,
+            elastic: spec.elastic,
+            cohesive,
+            law: spec.law,
+            force: vec![[0.0; 3]; n],
+            parts,
+            cross_tets,
+            cross_cohesive: start,
+            top,
+            bottom,
+            size,
+        })
+    }
+
+    /// Total mass (tonne).
+    pub fn total_mass(&self) -> f64 {
+        self.mass.iter().sum()
+    }
+
+    /// Assembles the internal (resisting) forces of every tet and
+    /// cohesive element at the current displacements into `force`
+    /// (parts in parallel, then the elements that cross parts); with
+    /// `energy`, also the elastic and dissipated energies (kinetic left at
+    /// 0). Returns the energies and the number of cohesive points the
+    /// kernel rejected.
+    pub fn compute_forces(&mut self, energy: bool) -> (Energy, usize) {
+        let (lambda, mu) = self.elastic.lame();
+        let u = &self.u;
+        let tets = &self.tets;
+        let geo = &self.geo;
+        let law = &self.law;
+        let c = &mut self.cohesive;
+        let integration = c.integration;
+        let (nodes, x0, weight, strength) = (&c.nodes, &c.x0, &c.weight, &c.strength);
+        // Disjoint slices per part: node forces and cohesive states.
+        let mut force_rest: &mut [[f64; 3]] = &mut self.force;
+        let mut state_rest: &mut [CohesiveState<f64>] = &mut c.state;
+        let mut work = Vec::with_capacity(self.parts.len());
+        for part in &self.parts {
+            let (f, rest) = core::mem::take(&mut force_rest).split_at_mut(part.nodes.len());
+            force_rest = rest;
+            let (st, rest) = core::mem::take(&mut state_rest).split_at_mut(POINTS * part.cohesive.len());
+            state_rest = rest;
+            work.push((part, f, st));
+        }
+        let cross = self.cross_tets.as_slice();
+        let tet_force = |t: usize, forces: &mut NodeForces<'_>| {
+            let tet = &tets[t];
+            let (f, e) = solid::internal_force(&geo[t], lambda, mu, &tet.map(|v| u[v as usize]));
+            forces.add(tet, &f);
+            e
+        };
+        let chunk_of = |r: std::ops::Range<usize>, state| CohesiveChunk {
+            nodes: &nodes[r.clone()],
+            x0: &x0[r.clone()],
+            weight: &weight[r.clone()],
+            strength: &strength[POINTS * r.start..POINTS * r.end],
+            state,
+            integration,
+        };
+        let results: Vec<(Energy, usize)> = work
+            .into_par_iter()
+            .map(|(part, f, st)| {
+                f.fill([0.0; 3]);
+                let mut forces = NodeForces {
+                    f,
+                    offset: part.nodes.start as u32,
+                };
+                let mut out = Energy::default();
+                let mut next_cross = cross.partition_point(|t| (*t as usize) < part.tets.start);
+                for t in part.tets.clone() {
+                    if cross.get(next_cross) == Some(&(t as u32)) {
+                        next_cross += 1;
+                        continue;
+                    }
+                    out.tets += tet_force(t, &mut forces);
+                }
+                let (e, counts) =
+                    cohesive::forces(law, chunk_of(part.cohesive.clone(), st), u, forces, energy);
+                out.cohesive = e.elastic;
+                out.dissipated = e.dissipated;
+                (out, counts.rejected)
+            })
+            .collect();
+        // Then the elements that cross parts, in a fixed order.
+        let mut total = Energy::default();
+        let mut rejected = 0;
+        for (e, r) in &results {
+            total.tets += e.tets;
+            total.cohesive += e.cohesive;
+            total.dissipated += e.dissipated;
+            rejected += r;
+        }
+        let mut forces = NodeForces {
+            f: &mut self.force,
+            offset: 0,
+        };
+        for t in cross {
+            total.tets += tet_force(*t as usize, &mut forces);
+        }
+        let r = self.cross_cohesive..nodes.len();
+        let (e, counts) = cohesive::forces(law, chunk_of(r, state_rest), u, forces, energy);
+        total.cohesive += e.elastic;
+        total.dissipated += e.dissipated;
+        rejected += counts.rejected;
+        if !energy {
+            total = Energy::default();
+        }
+        (total, rejected)
+    }
+
+    /// Kinetic energy `sum m v^2 / 2` (N mm) at the last half step.
+    pub fn kinetic(&self) -> f64 {
+        let parts: Vec<f64> = self
+            .v
+            .par_chunks(CHUNK)
+            .zip(self.mass.par_chunks(CHUNK))
+            .map(|(v, m)| {
+                v.iter()
+                    .zip(m)
+                    .map(|(v, m)| 0.5 * m * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]))
+                    .sum()
+            })
+            .collect();
+        parts.iter().sum()
+    }
+
+    /// Sum of the internal z-forces over `nodes` (N), in list order.
+    pub fn force_z(&self, nodes: &[u32]) -> f64 {
+        nodes.iter().map(|i| self.force[*i as usize][2]).sum()
+    }
+
+    /// Central-difference update of every node with the assembled
+    /// forces: `v += dt (-f/m)`, `u += dt v`; fixed components stay at
+    /// zero and the top face moves with `v_top`.
+    pub fn advance(&mut self, dt: f64, v_top: f64) {
+        let force = &self.force;
+        self.u
+            .par_chunks_mut(CHUNK)
+            .zip(self.v.par_chunks_mut(CHUNK))
+            .zip(self.inv_mass.par_chunks(CHUNK).zip(self.bc.par_chunks(CHUNK)))
+            .zip(force.par_chunks(CHUNK))
+            .for_each(|(((u, v), (inv_m, flags)), f)| {
+                for ((((u, v), im), flag), f) in u.iter_mut().zip(v).zip(inv_m).zip(flags).zip(f) {
+                    if *flag == 0 {
+                        for d in 0..3 {
+                            v[d] -= dt * f[d] * im;
+                            u[d] += dt * v[d];
+                        }
+                        continue;
+                    }
+                    for d in 0..3 {
+                        if flag & (1 << d) != 0 {
+                            v[d] = 0.0;
+                        } else if d == 2 && flag & bc::DRIVE_Z != 0 {
+                            v[d] = v_top;
+                        } else {
+                            v[d] -= dt * f[d] * im;
+                        }
+                        u[d] += dt * v[d];
+                    }
+                }
+            });
+    }
+
+    /// Largest eigenvalue of `M^-1 K` (1/s^2) by power iteration, with the
+    /// undamaged cohesive penalty in its reference frame and the tets;
+    /// boundary conditions ignored (which can only raise it). Returns the
+    /// Rayleigh-quotient estimate (a lower bound that converges to the
+    /// eigenvalue) and the number of iterations.
+    pub fn omega2_power(&self, max_iter: usize, tol: f64) -> (f64, usize) {
+        let n = self.x0.len();
+        // Deterministic start: a smooth, non-special field.
+        let mut x: Vec<[f64; 3]> = (0..n)
+            .map(|i| [0, 1, 2].map(|d| ((i * 3 + d) as f64 * 0.754_877_666).fract() - 0.5))
+            .collect();
+        let sqrt_inv_m: Vec<f64> = self.inv_mass.iter().map(|v| v.sqrt()).collect();
+        let mut lambda = 0.0;
+        for it in 1..=max_iter {
+            let norm = x.iter().flatten().map(|v| v * v).sum::<f64>().sqrt();
+            for v in x.iter_mut().flatten() {
+                *v /= norm;
+            }
+            // y = M^-1/2 K M^-1/2 x.
+            let z: Vec<[f64; 3]> = x.iter().zip(&sqrt_inv_m).map(|(v, s)| v.map(|c| c * s)).collect();
+            let kz = self.linear_stiffness_apply(&z);
+            let y: Vec<[f64; 3]> = kz
+                .iter()
+                .zip(&sqrt_inv_m)
+                .map(|(v, s)| v.map(|c| c * s))
+                .collect();
+            let next: f64 = x
+                .iter()
+                .zip(&y)
+                .map(|(a, b)| a[0] * b[0] + a[1] * b[1] + a[2] * b[2])
+                .sum();
+            x = y;
+            if it > 10 && (next - lambda).abs() <= tol * next {
+                return (next, it);
+            }
+            lambda = next;
+        }
+        (lambda, max_iter)
+    }
+
+    /// Gershgorin upper bound on the largest eigenvalue of `M^-1 K`
+    /// (1/s^2): `max_i sum_j |K_ij| / m_i`, with `|K_ij|` bounded by the
+    /// sum over elements.
+    pub fn omega2_bound(&self) -> f64 {
+        let (lambda, mu) = self.elastic.lame();
+        let mut rows = vec![[0.0; 3]; self.x0.len()];
+        for (tet, g) in self.tets.iter().zip(&self.geo) {
+            let r = solid::stiffness_row_sums(g, lambda, mu);
+            for (k, v) in tet.iter().enumerate() {
+                for d in 0..3 {
+                    rows[*v as usize][d] += r[k][d];
+                }
+            }
+        }
+        let p = self.law.params();
+        let c = &self.cohesive;
+        for (e, nodes) in c.nodes.iter().enumerate() {
+            let frame = cohesive::Frame::of_triangle(&c.x0[e]);
+            // Point stiffness K1 n n^T + K2 (t1 t1^T + t2 t2^T), times w;
+            // nodal rule: node pair k only; Gauss: spread over all pairs.
+            let mut block = [[0.0; 3]; 3];
+            for (i, row) in block.iter_mut().enumerate() {
+                for (j, b) in row.iter_mut().enumerate() {
+                    *b = p.normal_stiffness * frame.n[i] * frame.n[j]
+                        + p.shear_stiffness * (frame.t1[i] * frame.t1[j] + frame.t2[i] * frame.t2[j]);
+                }
+            }
+            let abs_row = block.map(|r| r.iter().map(|v| v.abs()).sum::<f64>());
+            let w = c.weight[e];
+            // Each node couples to itself and its partner (nodal rule), or
+            // to all six with non-negative weights of the same sum (Gauss).
+            for v in nodes {
+                for d in 0..3 {
+                    rows[*v as usize][d] += 2.0 * w * abs_row[d];
+                }
+            }
+        }
+        rows.iter()
+            .zip(&self.inv_mass)
+            .map(|(r, im)| r.iter().fold(0.0f64, |a, b| a.max(*b)) * im)
+            .fold(0.0, f64::max)
+    }
+
+    /// `K z` for the linearised model (tets plus undamaged penalty in the
+    /// reference frames).
+    fn linear_stiffness_apply(&self, z: &[[f64; 3]]) -> Vec<[f64; 3]> {
+        let (lambda, mu) = self.elastic.lame();
+        let mut out = vec![[0.0; 3]; z.len()];
+        for (tet, g) in self.tets.iter().zip(&self.geo) {
+            let (f, _) = solid::internal_force(g, lambda, mu, &tet.map(|v| z[v as usize]));
+            for (k, v) in tet.iter().enumerate() {
+                for d in 0..3 {
+                    out[*v as usize][d] += f[k][d];
+                }
+            }
+        }
+        let p = self.law.params();
+        let c = &self.cohesive;
+        let gauss = c.integration == Integration::Gauss;
+        for (e, nodes) in c.nodes.iter().enumerate() {
+            let frame = cohesive::Frame::of_triangle(&c.x0[e]);
+            let w = c.weight[e];
+            let jump: [[f64; 3]; 3] =
+                [0, 1, 2].map(|k| [0, 1, 2].map(|d| z[nodes[3 + k] as usize][d] - z[nodes[k] as usize][d]));
+            const G: [[f64; 3]; 3] = [
+                [2.0 / 3.0, 1.0 / 6.0, 1.0 / 6.0],
+                [1.0 / 6.0, 2.0 / 3.0, 1.0 / 6.0],
+                [1.0 / 6.0, 1.0 / 6.0, 2.0 / 3.0],
+            ];
+            let point = |g: usize| -> [f64; 3] {
+                let d = if gauss {
+                    [0, 1, 2].map(|i| G[g][0] * jump[0][i] + G[g][1] * jump[1][i] + G[g][2] * jump[2][i])
+                } else {
+                    jump[g]
+                };
+                let o = frame.local(d);
+                frame.global(&hfdem_kernel::Traction {
+                    normal: p.normal_stiffness * o.normal,
+                    shear1: p.shear_stiffness * o.shear1,
+                    shear2: p.shear_stiffness * o.shear2,
+                })
+            };
+            let t = [point(0), point(1), point(2)];
+            for k in 0..3 {
+                let tk = if gauss {
+                    [0, 1, 2].map(|i| G[0][k] * t[0][i] + G[1][k] * t[1][i] + G[2][k] * t[2][i])
+                } else {
+                    t[k]
+                };
+                for d in 0..3 {
+                    out[nodes[k] as usize][d] -= w * tk[d];
+                    out[nodes[3 + k] as usize][d] += w * tk[d];
+                }
+            }
+        }
+        out
+    }
+}

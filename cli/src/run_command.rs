@@ -1,0 +1,173 @@
+//! `hfdem run`: the paper's direct tension test on a scene (the built-in
+//! default scene without a file), with a progress bar.
+
+use std::path::PathBuf;
+use std::time::Duration;
+
+use indicatif::{ProgressBar, ProgressStyle};
+
+use crate::Error;
+use crate::run::{Progress, Quiet, Summary, run};
+use crate::scene::Scene;
+
+/// Options of `hfdem run`; flags override the scene's fields.
+#[derive(Debug, Clone, Default, clap::Args)]
+pub struct RunArgs {
+    /// Scene file (TOML); without it, the built-in default scene (the
+    /// paper's specimen, Case 1 mesh, v0 = 1 mm/s, seed 1).
+    pub scene: Option<PathBuf>,
+    /// Table 2 mesh case 1..4.
+    #[arg(long)]
+    pub case: Option<u8>,
+    /// Seed of the facet strengths (and the mesh).
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// Weibull modulus m0.
+    #[arg(long)]
+    pub m0: Option<f64>,
+    /// Top velocity v0 (mm/s).
+    #[arg(long)]
+    pub v0: Option<f64>,
+    /// Gmsh mesh file instead of the box mesher.
+    #[arg(long, value_name = "FILE.msh")]
+    pub mesh: Option<PathBuf>,
+    /// Output folder.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Worker threads (0: all cores).
+    #[arg(long)]
+    pub threads: Option<usize>,
+    /// Print the built-in default scene as TOML and exit.
+    #[arg(long)]
+    pub print_scene: bool,
+    /// No progress bar, only the summary line.
+    #[arg(long, short)]
+    pub quiet: bool,
+}
+
+/// The scene after applying the flags.
+pub fn scene(args: &RunArgs) -> Result<Scene, Error> {
+    let mut s = match &args.scene {
+        Some(path) => Scene::read(path)?,
+        None => Scene::default(),
+    };
+    if let Some(c) = args.case {
+        s.mesh.case = c;
+        s.mesh.h = None;
+    }
+    if let Some(seed) = args.seed {
+        s.seed = seed;
+    }
+    if let Some(m0) = args.m0 {
+        s.weibull.modulus = m0;
+    }
+    if let Some(v0) = args.v0 {
+        s.loading.velocity = v0;
+    }
+    if let Some(m) = &args.mesh {
+        s.mesh.file = Some(m.clone());
+    }
+    if let Some(o) = &args.out {
+        s.output.dir = o.clone();
+    }
+    if let Some(t) = args.threads {
+        s.threads = t;
+    }
+    s.validate()?;
+    Ok(s)
+}
+
+/// Progress bar in strain units, with the stress and an ETA.
+#[derive(Debug)]
+struct Bar {
+    bar: ProgressBar,
+    expected: f64,
+}
+
+impl Progress for Bar {
+    fn update(&mut self, strain: f64, stress: f64, step: u64) {
+        if strain > self.expected {
+            self.expected *= 1.25;
+            self.bar.set_length((self.expected * 1e6) as u64);
+        }
+        self.bar.set_position((strain * 1e6) as u64);
+        self.bar.set_message(format!("{stress:8.2} MPa  step {step}"));
+    }
+}
+
+/// One-paragraph text summary.
+pub fn summary_text(s: &Summary) -> String {
+    format!(
+        "{} tets, {} cohesive elements; dt = {:.3e} s (critical {:.3e} s, Eq. 9 {:.3e} s{}), {} steps, {:.1} s ({:.1} ns per tet-step, {} threads)\n\
+         strength {:.2} MPa at strain {:.4e}; modulus {} (fit 10-50 % of peak)\n\
+         damaged {} / failed {} facets ({} failed within 30 deg of z); {} fragments; capped strengths {}\n\
+         energy: work {:.4e}, tets {:.4e}, cohesive {:.4e}, kinetic {:.4e}, dissipated {:.4e} N mm; max balance error {:.3} %",
+        s.tets,
+        s.cohesive,
+        s.time_step.dt,
+        s.time_step.critical,
+        s.time_step.paper_eq9,
+        if s.time_step.paper_exceeds_critical {
+            ", above critical"
+        } else {
+            ""
+        },
+        s.steps,
+        s.loop_seconds,
+        s.ns_per_tet_step,
+        s.threads,
+        s.strength,
+        s.strain_at_peak,
+        s.modulus
+            .map(|e| format!("{:.1} GPa", e / 1e3))
+            .unwrap_or_else(|| "n/a".into()),
+        s.damaged,
+        s.failed,
+        s.failed_within_30deg_of_z,
+        s.fragments,
+        s.capped_strengths,
+        s.external_work,
+        s.energy.tets,
+        s.energy.cohesive,
+        s.energy.kinetic,
+        s.energy.dissipated,
+        100.0 * s.max_balance_error,
+    )
+}
+
+/// Runs `hfdem run`.
+pub fn execute(args: &RunArgs) -> Result<(), Error> {
+    let scene = scene(args)?;
+    if args.print_scene {
+        print!("{}", toml::to_string(&scene).unwrap_or_default());
+        return Ok(());
+    }
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(scene.threads)
+        .build()
+        .map_err(|e| Error::InvalidValue {
+            field: "threads".into(),
+            reason: e.to_string(),
+        })?;
+    let result = pool.install(|| {
+        if args.quiet {
+            run(&scene, &mut Quiet, true)
+        } else {
+            let expected = 1.2 * scene.cohesive.normal_strength / scene.material.youngs_modulus;
+            let bar = ProgressBar::new((expected * 1e6) as u64);
+            bar.set_style(
+                ProgressStyle::with_template("{elapsed_precise} [{bar:30}] strain {pos}e-6 {msg} ETA {eta}")
+                    .unwrap_or_else(|_| ProgressStyle::default_bar())
+                    .progress_chars("=> "),
+            );
+            bar.enable_steady_tick(Duration::from_millis(500));
+            let mut p = Bar { bar, expected };
+            let r = run(&scene, &mut p, true);
+            p.bar.finish_and_clear();
+            r
+        }
+    })?;
+    println!("{}", summary_text(&result.summary));
+    println!("results in {}", scene.output.dir.display());
+    Ok(())
+}

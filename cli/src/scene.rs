@@ -1,0 +1,553 @@
+//! Scenes: everything a run needs, as TOML with the paper's values as
+//! defaults (Tables 1 and 2, Section 3.1). `Scene::default()` is the
+//! built-in default scene: the paper's specimen, Case 1 mesh, v0 = 1 mm/s,
+//! seed 1.
+//!
+//! Unknown fields are errors naming the field and line (serde
+//! `deny_unknown_fields`); impossible values are errors naming the field
+//! ([`Scene::validate`]).
+
+use std::path::{Path, PathBuf};
+
+use hfdem_kernel::{LawParams, Softening, WeibullParams};
+use serde::{Deserialize, Serialize};
+
+use crate::Error;
+use crate::insertion::Region;
+use crate::solid::Elastic;
+
+/// A complete scene.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Scene {
+    /// Seed of the facet strengths (and of the box mesher unless `mesh.seed` is set).
+    pub seed: u64,
+    /// Worker threads (0: all cores). Results do not depend on it.
+    pub threads: usize,
+    /// Specimen size.
+    pub specimen: Specimen,
+    /// Mesh source.
+    pub mesh: MeshScene,
+    /// Bulk material (Table 1).
+    pub material: Material,
+    /// Cohesive law (Table 1, shear defaults of THEORY.md).
+    pub cohesive: CohesiveScene,
+    /// Facet strengths, Eq. (8) (Table 1).
+    pub weibull: WeibullScene,
+    /// Loading and stopping.
+    pub loading: Loading,
+    /// Time step.
+    pub time: TimeScene,
+    /// Outputs.
+    pub output: OutputScene,
+}
+
+/// Specimen size (mm): 1.5 x 0.5 x 2.5 in the paper, load along z.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Specimen {
+    /// Along x (mm).
+    pub lx: f64,
+    /// Along y (mm).
+    pub ly: f64,
+    /// Along z, the loading direction (mm).
+    pub lz: f64,
+}
+
+impl Default for Specimen {
+    fn default() -> Self {
+        Specimen {
+            lx: 1.5,
+            ly: 0.5,
+            lz: 2.5,
+        }
+    }
+}
+
+/// Where the mesh comes from: a Table 2 case, a target size, or a Gmsh file.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct MeshScene {
+    /// Table 2 case 1..4 (ignored when `h` or `file` is set).
+    pub case: u8,
+    /// Target size of the box mesher (mm); overrides `case`.
+    pub h: Option<f64>,
+    /// Gmsh file (MSH 4.1 or 2.2); overrides `case` and `h`. The specimen
+    /// size is then read from the mesh's bounding box.
+    pub file: Option<PathBuf>,
+    /// Cubes split into tets instead of the unstructured mesh.
+    pub structured: bool,
+    /// Seed of the box mesher (default: the scene seed).
+    pub seed: Option<u64>,
+}
+
+impl Default for MeshScene {
+    fn default() -> Self {
+        MeshScene {
+            case: 1,
+            h: None,
+            file: None,
+            structured: false,
+            seed: None,
+        }
+    }
+}
+
+/// Bulk material (Table 1).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Material {
+    /// Young's modulus (MPa).
+    pub youngs_modulus: f64,
+    /// Poisson's ratio.
+    pub poisson_ratio: f64,
+    /// Density (tonne/mm^3).
+    pub density: f64,
+}
+
+impl Default for Material {
+    fn default() -> Self {
+        let e = Elastic::ALUMINA;
+        Material {
+            youngs_modulus: e.youngs,
+            poisson_ratio: e.poisson,
+            density: e.density,
+        }
+    }
+}
+
+/// Integration rule over a cohesive facet.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Integration {
+    /// Newton-Cotes: one point at each node pair (default: decouples the
+    /// node pairs, so the stiff penalty produces no spurious traction
+    /// oscillations, and costs 3 law calls with no interpolation).
+    #[default]
+    Nodal,
+    /// 3-point Gauss rule inside the facet.
+    Gauss,
+}
+
+/// Where cohesive elements go.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase", deny_unknown_fields)]
+pub enum RegionScene {
+    /// Every interior facet (the paper).
+    #[default]
+    All,
+    /// None: a continuum.
+    None,
+    /// Facets with centroid in a box (mm).
+    Box {
+        /// Lower corner.
+        min: [f64; 3],
+        /// Upper corner.
+        max: [f64; 3],
+    },
+    /// Facets with centroid in `lo <= x[axis] <= hi` (mm).
+    Slab {
+        /// 0, 1, 2 for x, y, z.
+        axis: usize,
+        /// Lower bound.
+        lo: f64,
+        /// Upper bound.
+        hi: f64,
+    },
+}
+
+impl RegionScene {
+    /// The insertion region.
+    pub fn region(&self) -> Region {
+        match *self {
+            RegionScene::All => Region::All,
+            RegionScene::None => Region::None,
+            RegionScene::Box { min, max } => Region::Box { min, max },
+            RegionScene::Slab { axis, lo, hi } => Region::Slab { axis, lo, hi },
+        }
+    }
+}
+
+/// Softening branch, by name.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SofteningScene {
+    /// Energy-consistent linear softening (default).
+    #[default]
+    Linear,
+    /// Eq. (2) as printed (dissipates 6.69 G1c with Table 1; comparison only).
+    PrintedEq2,
+}
+
+/// Cohesive law and elements.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct CohesiveScene {
+    /// K1 (N/mm^3).
+    pub normal_stiffness: f64,
+    /// K2 = K3 (N/mm^3).
+    pub shear_stiffness: f64,
+    /// Reference normal strength (MPa); each facet's own strength comes from Eq. (8).
+    pub normal_strength: f64,
+    /// Reference shear strength (MPa); facets scale it with their normal strength.
+    pub shear_strength: f64,
+    /// G1c (N/mm).
+    pub normal_toughness: f64,
+    /// G_shear_c (N/mm).
+    pub shear_toughness: f64,
+    /// Exponent gamma of Eq. (5).
+    pub exponent: f64,
+    /// Softening branch.
+    pub softening: SofteningScene,
+    /// Facet integration rule.
+    pub integration: Integration,
+    /// Where cohesive elements are inserted.
+    pub region: RegionScene,
+}
+
+impl Default for CohesiveScene {
+    fn default() -> Self {
+        let p = LawParams::PAPER;
+        CohesiveScene {
+            normal_stiffness: p.normal_stiffness,
+            shear_stiffness: p.shear_stiffness,
+            normal_strength: p.normal_strength,
+            shear_strength: p.shear_strength,
+            normal_toughness: p.normal_toughness,
+            shear_toughness: p.shear_toughness,
+            exponent: p.exponent,
+            softening: SofteningScene::Linear,
+            integration: Integration::Nodal,
+            region: RegionScene::All,
+        }
+    }
+}
+
+impl CohesiveScene {
+    /// The kernel's parameters.
+    pub fn params(&self) -> LawParams<f64> {
+        LawParams {
+            normal_stiffness: self.normal_stiffness,
+            shear_stiffness: self.shear_stiffness,
+            normal_strength: self.normal_strength,
+            shear_strength: self.shear_strength,
+            normal_toughness: self.normal_toughness,
+            shear_toughness: self.shear_toughness,
+            exponent: self.exponent,
+        }
+    }
+
+    /// The kernel's softening.
+    pub fn softening(&self) -> Softening {
+        match self.softening {
+            SofteningScene::Linear => Softening::Linear,
+            SofteningScene::PrintedEq2 => Softening::PrintedEq2,
+        }
+    }
+}
+
+/// Eq. (8) parameters (Table 1).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct WeibullScene {
+    /// m0.
+    pub modulus: f64,
+    /// sigma_0 (MPa).
+    pub scale: f64,
+    /// A0 (mm^2).
+    pub ref_area: f64,
+    /// m_a (paper -11; weakest link +m0).
+    pub area_modulus: f64,
+}
+
+impl Default for WeibullScene {
+    fn default() -> Self {
+        let p = WeibullParams::PAPER;
+        WeibullScene {
+            modulus: p.modulus,
+            scale: p.scale,
+            ref_area: p.ref_area,
+            area_modulus: p.area_modulus,
+        }
+    }
+}
+
+impl WeibullScene {
+    /// The kernel's parameters.
+    pub fn params(&self) -> WeibullParams<f64> {
+        WeibullParams {
+            modulus: self.modulus,
+            scale: self.scale,
+            ref_area: self.ref_area,
+            area_modulus: self.area_modulus,
+        }
+    }
+}
+
+/// Loading (Section 3.1) and when to stop.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Loading {
+    /// Top-face velocity v0 along z (mm/s).
+    pub velocity: f64,
+    /// Smooth (cosine) ramp of the velocity from 0 to v0 over this time (s); 0 = none.
+    pub ramp_time: f64,
+    /// Stop when the stress after the peak falls below this fraction of the peak.
+    pub stop_fraction: f64,
+    /// Stop at this engineering strain at the latest.
+    pub end_strain: f64,
+    /// Stop at this time at the latest (s); 0 = no limit.
+    pub end_time: f64,
+}
+
+impl Default for Loading {
+    fn default() -> Self {
+        Loading {
+            velocity: 1.0,
+            ramp_time: 0.0,
+            stop_fraction: 0.05,
+            end_strain: 0.01,
+            end_time: 0.0,
+        }
+    }
+}
+
+/// How the time step is chosen.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum StepRule {
+    /// `safety x` the critical step 2/omega_max of M^-1 K (penalty included).
+    #[default]
+    Critical,
+    /// The paper's Eq. (9), `alpha l_e / c`, capped at `safety x` the critical step.
+    Paper,
+}
+
+/// Time step.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct TimeScene {
+    /// Rule.
+    pub rule: StepRule,
+    /// Fraction of the critical step (0 < safety <= 1).
+    pub safety: f64,
+    /// alpha of Eq. (9).
+    pub alpha: f64,
+}
+
+impl Default for TimeScene {
+    fn default() -> Self {
+        TimeScene {
+            rule: StepRule::Critical,
+            safety: 0.9,
+            alpha: 0.1,
+        }
+    }
+}
+
+/// Outputs.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct OutputScene {
+    /// Output folder.
+    pub dir: PathBuf,
+    /// Rows of `stress_strain.csv` per unit of `sigma_0/E` strain.
+    pub rows_per_onset_strain: usize,
+    /// VTU snapshots spread evenly up to the onset strain sigma_0/E, on top
+    /// of the ones at the peak, just after failure and at the end.
+    pub snapshots: usize,
+    /// Write VTU snapshots at all.
+    pub vtu: bool,
+    /// Write the PNG/SVG stress-strain plot.
+    pub plot: bool,
+    /// Energy account every this many CSV rows (1 = every row); the
+    /// balance is always checked at the snapshots and at the end.
+    pub energy_every: usize,
+}
+
+impl Default for OutputScene {
+    fn default() -> Self {
+        OutputScene {
+            dir: PathBuf::from("out"),
+            rows_per_onset_strain: 400,
+            snapshots: 4,
+            vtu: true,
+            plot: true,
+            energy_every: 1,
+        }
+    }
+}
+
+impl Default for Scene {
+    fn default() -> Self {
+        Scene {
+            seed: 1,
+            threads: 0,
+            specimen: Specimen::default(),
+            mesh: MeshScene::default(),
+            material: Material::default(),
+            cohesive: CohesiveScene::default(),
+            weibull: WeibullScene::default(),
+            loading: Loading::default(),
+            time: TimeScene::default(),
+            output: OutputScene::default(),
+        }
+    }
+}
+
+fn invalid(field: &str, reason: impl Into<String>) -> Error {
+    Error::InvalidValue {
+        field: field.into(),
+        reason: reason.into(),
+    }
+}
+
+fn positive(field: &str, x: f64) -> Result<(), Error> {
+    if x.is_finite() && x > 0.0 {
+        Ok(())
+    } else {
+        Err(invalid(field, format!("{x} must be finite and positive")))
+    }
+}
+
+impl Scene {
+    /// Parses a TOML scene; unknown fields are errors naming the field and line.
+    pub fn from_toml(text: &str, path: &Path) -> Result<Self, Error> {
+        let scene: Scene = toml::from_str(text).map_err(|e| {
+            let line = e
+                .span()
+                .map(|s| text[..s.start.min(text.len())].matches('\n').count() + 1)
+                .unwrap_or(0);
+            Error::SceneFile {
+                path: path.to_path_buf(),
+                line,
+                reason: e.message().to_string(),
+            }
+        })?;
+        scene.validate()?;
+        Ok(scene)
+    }
+
+    /// Reads a TOML scene file.
+    pub fn read(path: &Path) -> Result<Self, Error> {
+        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+        Self::from_toml(&text, path)
+    }
+
+    /// The elastic material.
+    pub fn elastic(&self) -> Elastic {
+        Elastic {
+            youngs: self.material.youngs_modulus,
+            poisson: self.material.poisson_ratio,
+            density: self.material.density,
+        }
+    }
+
+    /// Rejects impossible values, naming the field.
+    pub fn validate(&self) -> Result<(), Error> {
+        let s = &self.specimen;
+        positive("specimen.lx", s.lx)?;
+        positive("specimen.ly", s.ly)?;
+        positive("specimen.lz", s.lz)?;
+        if self.mesh.file.is_none() {
+            if let Some(h) = self.mesh.h {
+                positive("mesh.h", h)?;
+                if h > s.lx.min(s.ly).min(s.lz) {
+                    return Err(invalid(
+                        "mesh.h",
+                        format!("{h} mm is larger than the specimen's smallest side"),
+                    ));
+                }
+            } else if !(1..=4).contains(&self.mesh.case) {
+                return Err(invalid(
+                    "mesh.case",
+                    format!("{} is not a Table 2 case (1..4)", self.mesh.case),
+                ));
+            }
+        }
+        let m = &self.material;
+        positive("material.youngs_modulus", m.youngs_modulus)?;
+        positive("material.density", m.density)?;
+        if !(m.poisson_ratio > -1.0 && m.poisson_ratio < 0.5) {
+            return Err(invalid(
+                "material.poisson_ratio",
+                format!("{} must lie in (-1, 0.5)", m.poisson_ratio),
+            ));
+        }
+        hfdem_kernel::CohesiveLaw::new(self.cohesive.params(), self.cohesive.softening())
+            .map_err(|e| invalid("cohesive", e.to_string()))?;
+        hfdem_kernel::Weibull::new(self.weibull.params()).map_err(|e| invalid("weibull", e.to_string()))?;
+        let l = &self.loading;
+        if !l.velocity.is_finite() || l.velocity == 0.0 {
+            return Err(invalid(
+                "loading.velocity",
+                format!("{} must be finite and non-zero", l.velocity),
+            ));
+        }
+        if !(l.ramp_time.is_finite() && l.ramp_time >= 0.0) {
+            return Err(invalid("loading.ramp_time", "must be finite and >= 0"));
+        }
+        if !(l.stop_fraction >= 0.0 && l.stop_fraction < 1.0) {
+            return Err(invalid("loading.stop_fraction", "must lie in [0, 1)"));
+        }
+        positive("loading.end_strain", l.end_strain)?;
+        if !(l.end_time.is_finite() && l.end_time >= 0.0) {
+            return Err(invalid("loading.end_time", "must be finite and >= 0"));
+        }
+        let t = &self.time;
+        if !(t.safety > 0.0 && t.safety <= 1.0) {
+            return Err(invalid("time.safety", format!("{} must lie in (0, 1]", t.safety)));
+        }
+        positive("time.alpha", t.alpha)?;
+        if self.output.rows_per_onset_strain == 0 {
+            return Err(invalid("output.rows_per_onset_strain", "must be at least 1"));
+        }
+        if self.output.energy_every == 0 {
+            return Err(invalid("output.energy_every", "must be at least 1"));
+        }
+        if let RegionScene::Slab { axis, .. } = self.cohesive.region
+            && axis > 2
+        {
+            return Err(invalid("cohesive.region.axis", "must be 0, 1 or 2"));
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn default_scene_round_trips_works() {
+        let s = Scene::default();
+        s.validate().unwrap();
+        let text = toml::to_string(&s).unwrap();
+        assert_eq!(Scene::from_toml(&text, Path::new("x.toml")).unwrap(), s);
+    }
+
+    #[test]
+    fn unknown_field_fails_with_line() {
+        let e = Scene::from_toml("seed = 2\n[material]\nyoungs = 3\n", Path::new("s.toml")).unwrap_err();
+        let msg = e.to_string();
+        assert!(msg.contains("s.toml:3") && msg.contains("youngs"), "{msg}");
+    }
+
+    #[test]
+    fn impossible_values_fail_naming_field() {
+        let cases = [
+            ("[material]\npoisson_ratio = 0.5\n", "material.poisson_ratio"),
+            ("[material]\nyoungs_modulus = -1.0\n", "material.youngs_modulus"),
+            ("[mesh]\nh = 3.0\n", "mesh.h"),
+            ("[loading]\nvelocity = nan\n", "loading.velocity"),
+            ("[time]\nsafety = 1.5\n", "time.safety"),
+            ("[cohesive]\nnormal_strength = 5000.0\n", "cohesive"),
+        ];
+        for (text, field) in cases {
+            let msg = Scene::from_toml(text, Path::new("s.toml"))
+                .unwrap_err()
+                .to_string();
+            assert!(msg.contains(field), "{text}: {msg}");
+        }
+    }
+}
