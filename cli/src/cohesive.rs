@@ -85,6 +85,12 @@ pub struct Cohesive {
     pub strength: Vec<f64>,
     /// Kernel state of each integration point.
     pub state: Vec<CohesiveState<f64>>,
+    /// Per element: every point undamaged with its largest opening below
+    /// the fast-path limit (kept up to date by [`forces`]).
+    pub elastic: Vec<bool>,
+    /// Per element: the square of its smallest possible onset opening,
+    /// `min(delta_1^0, delta_s^0)^2` of its strength (mm^2).
+    pub limit2: Vec<f64>,
     /// Index of each element in the mesh's cohesive list.
     pub source: Vec<u32>,
     /// Rule.
@@ -167,8 +173,6 @@ pub fn forces(
     let p = law.params();
     let (k1, k2) = (p.normal_stiffness, p.shear_stiffness);
     let isotropic = k1 == k2;
-    let (on1, ons) = law.pure_onsets(1.0);
-    let onset_per_strength = on1.min(ons);
     let mut out = CohesiveEnergy::default();
     let mut counts = CohesiveCounts::default();
     let n = chunk.nodes.len();
@@ -196,12 +200,9 @@ pub fn forces(
                     [0, 1, 2].map(|i| w[0] * jump[0][i] + w[1] * jump[1][i] + w[2] * jump[2][i])
                 }),
             };
-            let states = &chunk.state[POINTS * e..POINTS * (e + 1)];
-            let limit = chunk.strength[POINTS * e] * onset_per_strength;
-            let limit2 = limit * limit;
-            let linear = (0..POINTS).all(|g| {
-                states[g].damage <= 0.0 && states[g].max_opening < limit && dot(d[g], d[g]) < limit2
-            });
+            // Branch-free test of the three point jumps against the limit.
+            let d2 = [dot(d[0], d[0]), dot(d[1], d[1]), dot(d[2], d[2])];
+            let linear = chunk.elastic[e] && d2[0].max(d2[1]).max(d2[2]) < chunk.limit2[e];
             let w = chunk.weight[e];
             if linear {
                 let normal = if isotropic {
@@ -223,8 +224,8 @@ pub fn forces(
                 if energy {
                     for g in 0..POINTS {
                         let dn = dot(d[g], normal);
-                        out.elastic += w * 0.5 * (k2 * dot(d[g], d[g]) + (k1 - k2) * dn * dn);
-                        out.dissipated += w * states[g].dissipated;
+                        out.elastic += w * 0.5 * (k2 * d2[g] + (k1 - k2) * dn * dn);
+                        out.dissipated += w * chunk.state[POINTS * e + g].dissipated;
                     }
                 }
                 continue;
@@ -232,11 +233,11 @@ pub fn forces(
             let x0 = &chunk.x0[e];
             let mid = [0, 1, 2].map(|j| [0, 1, 2].map(|i| x0[j][i] + 0.5 * (ua[j][i] + ub[j][i])));
             let frame = Frame::of_triangle(&mid);
-            for g in 0..POINTS {
+            for (g, dg) in d.iter().enumerate() {
                 let q = POINTS * n_slow + g;
-                opening[q] = frame.local(d[g]);
+                opening[q] = frame.local(*dg);
                 strength[q] = chunk.strength[POINTS * e + g];
-                old[q] = states[g];
+                old[q] = chunk.state[POINTS * e + g];
             }
             frames[n_slow] = frame;
             slow[n_slow] = e;
@@ -262,14 +263,17 @@ pub fn forces(
                 let frame = &frames[k];
                 let t = [0, 1, 2].map(|g| frame.global(&traction[POINTS * k + g]));
                 force.add(&chunk.nodes[e], &spread(chunk.integration, w, &t));
+                let mut elastic = true;
                 for g in 0..POINTS {
                     let st = new[POINTS * k + g];
                     chunk.state[POINTS * e + g] = st;
+                    elastic &= st.damage <= 0.0 && st.max_opening * st.max_opening < chunk.limit2[e];
                     if energy {
                         out.elastic += w * law.recoverable_energy(st.damage, &opening[POINTS * k + g]);
                         out.dissipated += w * st.dissipated;
                     }
                 }
+                chunk.elastic[e] = elastic;
             }
         }
         start = end;
@@ -332,6 +336,10 @@ pub struct CohesiveChunk<'a> {
     pub strength: &'a [f64],
     /// Point states (3 per element).
     pub state: &'a mut [CohesiveState<f64>],
+    /// Elastic flags (see [`Cohesive::elastic`]).
+    pub elastic: &'a mut [bool],
+    /// Fast-path limits (see [`Cohesive::limit2`]).
+    pub limit2: &'a [f64],
     /// Rule.
     pub integration: Integration,
 }
@@ -348,6 +356,8 @@ mod tests {
             weight: vec![0.5 / 3.0],
             strength: vec![440.0; 3],
             state: vec![CohesiveState::default(); 3],
+            elastic: vec![true],
+            limit2: vec![(440.0f64 / 4.6e7).powi(2)],
             source: vec![0],
             integration,
         }
@@ -362,6 +372,8 @@ mod tests {
             weight: &c.weight,
             strength: &c.strength,
             state: &mut c.state,
+            elastic: &mut c.elastic,
+            limit2: &c.limit2,
             integration: c.integration,
         };
         forces(&law, chunk, u, NodeForces { f: &mut f, offset: 0 }, false);

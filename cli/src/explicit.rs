@@ -26,6 +26,11 @@ pub const CHUNK: usize = 2048;
 /// Tets per part (about; fixed, so results do not depend on threads).
 pub const PART_TETS: usize = 320;
 
+/// Models with fewer parts run on one thread: below it the cost of
+/// waking the pool exceeds the work (measured on Case 1, 3 parts: 61 ns
+/// per tet-step on one thread, 72 ns on two).
+pub const PARALLEL_PARTS: usize = 6;
+
 /// A contiguous range of tets and the nodes they own, with the cohesive
 /// elements that touch only those nodes.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -260,6 +265,8 @@ impl Model {
             weight: Vec::with_capacity(m),
             strength: Vec::with_capacity(POINTS * m),
             state: vec![Default::default(); POINTS * m],
+            elastic: vec![true; m],
+            limit2: Vec::with_capacity(m),
             source: order.clone(),
             integration: spec.integration,
         };
@@ -272,7 +279,10 @@ impl Model {
             cohesive.nodes.push([a[0], a[1], a[2], b[0], b[1], b[2]]);
             cohesive.x0.push(a.map(|v| mesh.nodes[v as usize]));
             cohesive.weight.push(c.area / 3.0);
-            cohesive.strength.extend([spec.strength[*e as usize]; POINTS]);
+            let s = spec.strength[*e as usize];
+            cohesive.strength.extend([s; POINTS]);
+            let (d1, ds) = spec.law.pure_onsets(s);
+            cohesive.limit2.push(d1.min(ds).powi(2));
         }
         let mut start = 0;
         for (part, count) in parts.iter_mut().zip(&counts) {
@@ -301,6 +311,43 @@ impl Model {
         })
     }
 
+    /// Threads the loop actually uses: the pool's, or 1 below
+    /// [`PARALLEL_PARTS`] parts.
+    pub fn threads_used(&self) -> usize {
+        if self.parts.len() >= PARALLEL_PARTS {
+            rayon::current_num_threads()
+        } else {
+            1
+        }
+    }
+
+    /// Bytes held by the model's arrays (nodes, tets, cohesive elements
+    /// and their states).
+    pub fn memory_bytes(&self) -> usize {
+        fn bytes<T>(v: &[T]) -> usize {
+            core::mem::size_of_val(v)
+        }
+        let c = &self.cohesive;
+        bytes(&self.x0)
+            + bytes(&self.mass)
+            + bytes(&self.inv_mass)
+            + bytes(&self.bc)
+            + bytes(&self.u)
+            + bytes(&self.v)
+            + bytes(&self.force)
+            + bytes(&self.tets)
+            + bytes(&self.geo)
+            + bytes(&self.cross_tets)
+            + bytes(&c.nodes)
+            + bytes(&c.x0)
+            + bytes(&c.weight)
+            + bytes(&c.strength)
+            + bytes(&c.state)
+            + bytes(&c.elastic)
+            + bytes(&c.limit2)
+            + bytes(&c.source)
+    }
+
     /// Total mass (tonne).
     pub fn total_mass(&self) -> f64 {
         self.mass.iter().sum()
@@ -320,17 +367,27 @@ impl Model {
         let law = &self.law;
         let c = &mut self.cohesive;
         let integration = c.integration;
-        let (nodes, x0, weight, strength) = (&c.nodes, &c.x0, &c.weight, &c.strength);
+        let arrays = CohesiveArrays {
+            nodes: &c.nodes,
+            x0: &c.x0,
+            weight: &c.weight,
+            strength: &c.strength,
+            limit2: &c.limit2,
+            integration,
+        };
         // Disjoint slices per part: node forces and cohesive states.
         let mut force_rest: &mut [[f64; 3]] = &mut self.force;
         let mut state_rest: &mut [CohesiveState<f64>] = &mut c.state;
+        let mut elastic_rest: &mut [bool] = &mut c.elastic;
         let mut work = Vec::with_capacity(self.parts.len());
         for part in &self.parts {
             let (f, rest) = core::mem::take(&mut force_rest).split_at_mut(part.nodes.len());
             force_rest = rest;
             let (st, rest) = core::mem::take(&mut state_rest).split_at_mut(POINTS * part.cohesive.len());
             state_rest = rest;
-            work.push((part, f, st));
+            let (el, rest) = core::mem::take(&mut elastic_rest).split_at_mut(part.cohesive.len());
+            elastic_rest = rest;
+            work.push((part, f, (st, el)));
         }
         let cross = self.cross_tets.as_slice();
         let tet_force = |t: usize, forces: &mut NodeForces<'_>| {
@@ -339,38 +396,33 @@ impl Model {
             forces.add(tet, &f);
             e
         };
-        let chunk_of = |r: std::ops::Range<usize>, state| CohesiveChunk {
-            nodes: &nodes[r.clone()],
-            x0: &x0[r.clone()],
-            weight: &weight[r.clone()],
-            strength: &strength[POINTS * r.start..POINTS * r.end],
-            state,
-            integration,
-        };
-        let results: Vec<(Energy, usize)> = work
-            .into_par_iter()
-            .map(|(part, f, st)| {
-                f.fill([0.0; 3]);
-                let mut forces = NodeForces {
-                    f,
-                    offset: part.nodes.start as u32,
-                };
-                let mut out = Energy::default();
-                let mut next_cross = cross.partition_point(|t| (*t as usize) < part.tets.start);
-                for t in part.tets.clone() {
-                    if cross.get(next_cross) == Some(&(t as u32)) {
-                        next_cross += 1;
-                        continue;
-                    }
-                    out.tets += tet_force(t, &mut forces);
+        let assemble = |(part, f, st): PartWork<'_>| {
+            f.fill([0.0; 3]);
+            let mut forces = NodeForces {
+                f,
+                offset: part.nodes.start as u32,
+            };
+            let mut out = Energy::default();
+            let mut next_cross = cross.partition_point(|t| (*t as usize) < part.tets.start);
+            for t in part.tets.clone() {
+                if cross.get(next_cross) == Some(&(t as u32)) {
+                    next_cross += 1;
+                    continue;
                 }
-                let (e, counts) =
-                    cohesive::forces(law, chunk_of(part.cohesive.clone(), st), u, forces, energy);
-                out.cohesive = e.elastic;
-                out.dissipated = e.dissipated;
-                (out, counts.rejected)
-            })
-            .collect();
+                out.tets += tet_force(t, &mut forces);
+            }
+            let (e, counts) =
+                cohesive::forces(law, arrays.chunk(part.cohesive.clone(), st), u, forces, energy);
+            out.cohesive = e.elastic;
+            out.dissipated = e.dissipated;
+            (out, counts.rejected)
+        };
+        // Threads only pay off beyond a few parts; the result is the same.
+        let results: Vec<(Energy, usize)> = if work.len() >= PARALLEL_PARTS {
+            work.into_par_iter().map(assemble).collect()
+        } else {
+            work.into_iter().map(assemble).collect()
+        };
         // Then the elements that cross parts, in a fixed order.
         let mut total = Energy::default();
         let mut rejected = 0;
@@ -387,8 +439,14 @@ impl Model {
         for t in cross {
             total.tets += tet_force(*t as usize, &mut forces);
         }
-        let r = self.cross_cohesive..nodes.len();
-        let (e, counts) = cohesive::forces(law, chunk_of(r, state_rest), u, forces, energy);
+        let r = self.cross_cohesive..arrays.nodes.len();
+        let (e, counts) = cohesive::forces(
+            law,
+            arrays.chunk(r, (state_rest, elastic_rest)),
+            u,
+            forces,
+            energy,
+        );
         total.cohesive += e.elastic;
         total.dissipated += e.dissipated;
         rejected += counts.rejected;
@@ -398,18 +456,30 @@ impl Model {
         (total, rejected)
     }
 
-    /// Kinetic energy `sum m v^2 / 2` (N mm) at the last half step.
-    pub fn kinetic(&self) -> f64 {
-        let parts: Vec<f64> = self
-            .v
-            .par_chunks(CHUNK)
-            .zip(self.mass.par_chunks(CHUNK))
-            .map(|(v, m)| {
-                v.iter()
-                    .zip(m)
-                    .map(|(v, m)| 0.5 * m * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]))
-                    .sum()
-            })
+    /// Kinetic energy `sum m v^2 / 2` (N mm) at the last full step, with
+    /// the velocity-Verlet full-step velocity `v(n+1) = v(n+1/2) - dt/2
+    /// f(n+1)/m` for free components (the stored velocity is a half step
+    /// behind; using it makes the balance err by O(dt) when the model
+    /// snaps). Fixed and driven components keep their prescribed values.
+    pub fn kinetic(&self, dt: f64) -> f64 {
+        let node = |i: usize| {
+            let (v, f, flag) = (self.v[i], self.force[i], self.bc[i]);
+            let mut k = 0.0;
+            for d in 0..3 {
+                let prescribed = flag & (1 << d) != 0 || (d == 2 && flag & bc::DRIVE_Z != 0);
+                let w = if prescribed {
+                    v[d]
+                } else {
+                    v[d] - 0.5 * dt * f[d] * self.inv_mass[i]
+                };
+                k += w * w;
+            }
+            0.5 * self.mass[i] * k
+        };
+        let n = self.v.len();
+        let parts: Vec<f64> = (0..n.div_ceil(CHUNK))
+            .into_par_iter()
+            .map(|c| (c * CHUNK..((c + 1) * CHUNK).min(n)).map(node).sum())
             .collect();
         parts.iter().sum()
     }
@@ -424,32 +494,42 @@ impl Model {
     /// zero and the top face moves with `v_top`.
     pub fn advance(&mut self, dt: f64, v_top: f64) {
         let force = &self.force;
-        self.u
-            .par_chunks_mut(CHUNK)
-            .zip(self.v.par_chunks_mut(CHUNK))
-            .zip(self.inv_mass.par_chunks(CHUNK).zip(self.bc.par_chunks(CHUNK)))
-            .zip(force.par_chunks(CHUNK))
-            .for_each(|(((u, v), (inv_m, flags)), f)| {
-                for ((((u, v), im), flag), f) in u.iter_mut().zip(v).zip(inv_m).zip(flags).zip(f) {
-                    if *flag == 0 {
-                        for d in 0..3 {
-                            v[d] -= dt * f[d] * im;
-                            u[d] += dt * v[d];
-                        }
-                        continue;
-                    }
+        let update = |(((u, v), (inv_m, flags)), f): NodeChunk<'_>| {
+            for ((((u, v), im), flag), f) in u.iter_mut().zip(v).zip(inv_m).zip(flags).zip(f) {
+                if *flag == 0 {
                     for d in 0..3 {
-                        if flag & (1 << d) != 0 {
-                            v[d] = 0.0;
-                        } else if d == 2 && flag & bc::DRIVE_Z != 0 {
-                            v[d] = v_top;
-                        } else {
-                            v[d] -= dt * f[d] * im;
-                        }
+                        v[d] -= dt * f[d] * im;
                         u[d] += dt * v[d];
                     }
+                    continue;
                 }
-            });
+                for d in 0..3 {
+                    if flag & (1 << d) != 0 {
+                        v[d] = 0.0;
+                    } else if d == 2 && flag & bc::DRIVE_Z != 0 {
+                        v[d] = v_top;
+                    } else {
+                        v[d] -= dt * f[d] * im;
+                    }
+                    u[d] += dt * v[d];
+                }
+            }
+        };
+        if self.parts.len() >= PARALLEL_PARTS {
+            self.u
+                .par_chunks_mut(CHUNK)
+                .zip(self.v.par_chunks_mut(CHUNK))
+                .zip(self.inv_mass.par_chunks(CHUNK).zip(self.bc.par_chunks(CHUNK)))
+                .zip(force.par_chunks(CHUNK))
+                .for_each(update);
+        } else {
+            self.u
+                .chunks_mut(CHUNK)
+                .zip(self.v.chunks_mut(CHUNK))
+                .zip(self.inv_mass.chunks(CHUNK).zip(self.bc.chunks(CHUNK)))
+                .zip(force.chunks(CHUNK))
+                .for_each(update);
+        }
     }
 
     /// Largest eigenvalue of `M^-1 K` (1/s^2) by power iteration, with the
@@ -588,5 +668,50 @@ impl Model {
             }
         }
         out
+    }
+}
+
+/// One part's share of a force evaluation: its nodes' forces and its
+/// cohesive elements' states and elastic flags.
+type PartWork<'a> = (
+    &'a Part,
+    &'a mut [[f64; 3]],
+    (&'a mut [CohesiveState<f64>], &'a mut [bool]),
+);
+
+/// A chunk of the node arrays for the node update: (u, v), (1/m, flags), f.
+type NodeChunk<'a> = (
+    ((&'a mut [[f64; 3]], &'a mut [[f64; 3]]), (&'a [f64], &'a [u8])),
+    &'a [[f64; 3]],
+);
+
+/// The read-only cohesive arrays of a model, to cut into work units.
+#[derive(Debug, Clone, Copy)]
+struct CohesiveArrays<'a> {
+    nodes: &'a [[u32; 6]],
+    x0: &'a [[[f64; 3]; 3]],
+    weight: &'a [f64],
+    strength: &'a [f64],
+    limit2: &'a [f64],
+    integration: Integration,
+}
+
+impl<'a> CohesiveArrays<'a> {
+    /// The elements `r` with their states and flags, as a work unit.
+    fn chunk(
+        &self,
+        r: std::ops::Range<usize>,
+        (state, elastic): (&'a mut [CohesiveState<f64>], &'a mut [bool]),
+    ) -> CohesiveChunk<'a> {
+        CohesiveChunk {
+            nodes: &self.nodes[r.clone()],
+            x0: &self.x0[r.clone()],
+            weight: &self.weight[r.clone()],
+            strength: &self.strength[POINTS * r.start..POINTS * r.end],
+            state,
+            elastic,
+            limit2: &self.limit2[r],
+            integration: self.integration,
+        }
     }
 }

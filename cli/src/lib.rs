@@ -4,6 +4,7 @@
 //! scene -> mesh -> insertion -> strengths -> explicit loop -> outputs/studies.
 //! The cohesive point law itself lives in the `hfdem-kernel` crate.
 
+pub mod bench_command;
 pub mod cohesive;
 pub mod error;
 pub mod explicit;
@@ -19,6 +20,8 @@ pub mod scene;
 pub mod solid;
 pub mod strength;
 pub mod strengths_command;
+pub mod study;
+pub mod study_command;
 pub mod vtu;
 
 pub use error::Error;

@@ -12,10 +12,14 @@ struct Cli {
 enum Command {
     /// Direct tension run on a scene (default: the paper's specimen, Case 1).
     Run(hfdem::run_command::RunArgs),
+    /// Time the explicit loop on this machine (ns per tet-step).
+    Bench(hfdem::bench_command::BenchArgs),
     /// Monte Carlo statistics of the Eq. (8) facet strengths (Figures 2 and 5).
     Strengths(hfdem::strengths_command::StrengthsArgs),
     /// Build or import a tetrahedral mesh and report its Table 2 statistics.
     Mesh(hfdem::mesh_command::MeshArgs),
+    /// The paper's studies (mesh, weibull), speed against error (pareto), merge of shards.
+    Study(hfdem::study_command::StudyArgs),
 }
 
 fn main() -> std::process::ExitCode {
@@ -32,8 +36,10 @@ fn main() -> std::process::ExitCode {
 fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Run(args) => hfdem::run_command::execute(&args)?,
+        Command::Bench(args) => hfdem::bench_command::run(&args)?,
         Command::Strengths(args) => hfdem::strengths_command::run(&args)?,
         Command::Mesh(args) => hfdem::mesh_command::run(&args)?,
+        Command::Study(args) => hfdem::study_command::run(&args)?,
     }
     Ok(())
 }

@@ -104,9 +104,9 @@ pub struct PlotSpec<'a> {
 
 static FONT: Once = Once::new();
 
-/// Registers the vendored DejaVu Sans for plotters' `ab_glyph` backend, so
+/// Registers the vendored DejaVu Sans (also used by the study figures) for plotters' `ab_glyph` backend, so
 /// PNG text needs no system fonts.
-fn register_font() {
+pub fn register_font() {
     FONT.call_once(|| {
         static BYTES: &[u8] = include_bytes!("../assets/DejaVuSans.ttf");
         let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, BYTES);

@@ -82,6 +82,8 @@ pub struct Summary {
     pub failed: usize,
     /// Failed facets whose reference normal lies within 30 degrees of z.
     pub failed_within_30deg_of_z: usize,
+    /// Where the failed facets are: the crack pattern in numbers.
+    pub crack: Crack,
     /// Fragments at the end.
     pub fragments: usize,
     /// Fragment volumes (mm^3), largest first (at most 20).
@@ -113,6 +115,24 @@ pub struct Summary {
     pub ns_per_tet_step: f64,
     /// Worker threads.
     pub threads: usize,
+    /// Memory of the model's arrays (bytes).
+    pub memory_bytes: usize,
+}
+
+/// Geometry of the failed facets: one main crack perpendicular to z shows
+/// as a thin band in z whose facets, projected on the x-y plane, cover the
+/// cross-section about once.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+pub struct Crack {
+    /// Area-weighted mean z of the failed facets' centroids (mm).
+    pub mean_z: f64,
+    /// Area-weighted standard deviation of those z (mm).
+    pub std_z: f64,
+    /// Sum over failed facets of area x |n_z|, divided by Lx Ly.
+    pub projected_area_ratio: f64,
+    /// Area-weighted mean |n_z| of the failed facets (1 for a flat crack
+    /// perpendicular to z).
+    pub mean_abs_nz: f64,
 }
 
 /// What a finished run hands back.
@@ -137,6 +157,9 @@ pub struct Quiet;
 impl Progress for Quiet {
     fn update(&mut self, _: f64, _: f64, _: u64) {}
 }
+
+/// Steps between fragment counts while the specimen is unloaded after the peak.
+const FRAGMENT_CHECK: u64 = 50;
 
 /// Builds the tet mesh a scene asks for.
 pub fn scene_mesh(scene: &Scene) -> Result<TetMesh, Error> {
@@ -299,9 +322,16 @@ pub fn run(scene: &Scene, progress: &mut dyn Progress, write: bool) -> Result<Ru
     let (_, mut rejected) = model.compute_forces(true);
     let mut t = 0.0;
     let mut step: u64 = 0;
-    let mut work = 0.0;
+    // The top face starts at its prescribed velocity (v0, or 0 with a
+    // ramp): an initial condition, whose kinetic energy counts as work
+    // done on the specimen, not an impulse in the first step's reaction.
+    let v_start = top_velocity(scene, 0.0);
+    for i in &model.top {
+        model.v[*i as usize][2] = v_start;
+    }
+    let mut work = model.kinetic(dt);
     let mut reaction_prev = 0.0;
-    let mut v_prev = 0.0;
+    let mut v_prev = v_start;
     let mut peak = (0.0f64, 0.0f64, 0usize); // stress, strain, row index
     let mut next_row = 0.0;
     let mut next_snap = snap_strain;
@@ -344,7 +374,7 @@ pub fn run(scene: &Scene, progress: &mut dyn Progress, write: bool) -> Result<Ru
             let bottom = -model.force_z(&model.bottom) / area;
             let (damaged, failed) = count_damage(&model);
             let energy_row = if energy_due || snap_due {
-                energy.kinetic = model.kinetic();
+                energy.kinetic = model.kinetic(dt);
                 let total = energy.total();
                 if !total.is_finite() {
                     return Err(Error::Unstable {
@@ -404,11 +434,17 @@ pub fn run(scene: &Scene, progress: &mut dyn Progress, write: bool) -> Result<Ru
             failure_snapped = true;
             snapshots.push((t, snapshot(&dir, snapshots.len(), &model, &cmesh)?));
         }
-        // Broken: both faces unloaded (the bottom lags the top by a wave transit).
+        // Broken: both faces unloaded (the bottom lags the top by a wave
+        // transit) and the specimen in two pieces, checked every
+        // FRAGMENT_CHECK steps while unloaded; past twice the peak strain
+        // every crack link has opened far beyond delta_c, so stop anyway.
         if post_peak
+            && scene.loading.stop_fraction > 0.0
             && stress < scene.loading.stop_fraction * peak.0
             && (-model.force_z(&model.bottom) / area) < scene.loading.stop_fraction * peak.0
+            && step.is_multiple_of(FRAGMENT_CHECK)
             && count_damage(&model).1 > 0
+            && (strain > 2.0 * peak.1 || fragment_labels(&model, &cmesh).1 >= 2)
         {
             stop = StopReason::PostPeakDrop;
             break;
@@ -424,7 +460,7 @@ pub fn run(scene: &Scene, progress: &mut dyn Progress, write: bool) -> Result<Ru
     }
     // Final state: energy, row, snapshot.
     let (mut energy, _) = model.compute_forces(true);
-    energy.kinetic = model.kinetic();
+    energy.kinetic = model.kinetic(dt);
     let scale_end = scale.max(work.abs()).max(energy.total());
     let error = if scale_end > 0.0 {
         (work - energy.total()) / scale_end
@@ -469,7 +505,30 @@ pub fn run(scene: &Scene, progress: &mut dyn Progress, write: bool) -> Result<Ru
         .filter(|e| model.cohesive.failed(*e))
         .filter(|e| cmesh.cohesive[model.cohesive.source[*e] as usize].normal[2].abs() >= cos30)
         .count();
+    let crack = {
+        let (mut a, mut az, mut azz, mut proj) = (0.0, 0.0, 0.0, 0.0);
+        for e in (0..model.cohesive.len()).filter(|e| model.cohesive.failed(*e)) {
+            let c = &cmesh.cohesive[model.cohesive.source[e] as usize];
+            let z = c.nodes_a.iter().map(|v| cmesh.nodes[*v as usize][2]).sum::<f64>() / 3.0;
+            a += c.area;
+            az += c.area * z;
+            azz += c.area * z * z;
+            proj += c.area * c.normal[2].abs();
+        }
+        if a > 0.0 {
+            let mean_z = az / a;
+            Crack {
+                mean_z,
+                std_z: (azz / a - mean_z * mean_z).max(0.0).sqrt(),
+                projected_area_ratio: proj / area,
+                mean_abs_nz: proj / a,
+            }
+        } else {
+            Crack::default()
+        }
+    };
     let summary = Summary {
+        crack,
         tets: model.tets.len(),
         nodes: model.x0.len(),
         cohesive: model.cohesive.len(),
@@ -504,7 +563,8 @@ pub fn run(scene: &Scene, progress: &mut dyn Progress, write: bool) -> Result<Ru
         loop_seconds,
         setup_seconds,
         ns_per_tet_step: 1e9 * loop_seconds / (step.max(1) as f64 * model.tets.len().max(1) as f64),
-        threads: rayon::current_num_threads(),
+        threads: model.threads_used(),
+        memory_bytes: model.memory_bytes(),
     };
     if write {
         write_outputs(&dir, scene, &rows, &summary, &snapshots)?;

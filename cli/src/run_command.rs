@@ -100,7 +100,7 @@ pub fn summary_text(s: &Summary) -> String {
     format!(
         "{} tets, {} cohesive elements; dt = {:.3e} s (critical {:.3e} s, Eq. 9 {:.3e} s{}), {} steps, {:.1} s ({:.1} ns per tet-step, {} threads)\n\
          strength {:.2} MPa at strain {:.4e}; modulus {} (fit 10-50 % of peak)\n\
-         damaged {} / failed {} facets ({} failed within 30 deg of z); {} fragments; capped strengths {}\n\
+         damaged {} / failed {} facets ({} failed within 30 deg of z); crack at z = {:.3} mm (band {:.3} mm, projected area {:.2} x Lx Ly); {} fragments; capped strengths {}\n\
          energy: work {:.4e}, tets {:.4e}, cohesive {:.4e}, kinetic {:.4e}, dissipated {:.4e} N mm; max balance error {:.3} %",
         s.tets,
         s.cohesive,
@@ -124,6 +124,9 @@ pub fn summary_text(s: &Summary) -> String {
         s.damaged,
         s.failed,
         s.failed_within_30deg_of_z,
+        s.crack.mean_z,
+        s.crack.std_z,
+        s.crack.projected_area_ratio,
         s.fragments,
         s.capped_strengths,
         s.external_work,
@@ -168,6 +171,12 @@ pub fn execute(args: &RunArgs) -> Result<(), Error> {
         }
     })?;
     println!("{}", summary_text(&result.summary));
+    if result.summary.max_balance_error > 0.01 {
+        eprintln!(
+            "warning: energy balance error {:.2} % exceeds 1 %: the run is not energy-consistent (time step, loading rate?)",
+            100.0 * result.summary.max_balance_error
+        );
+    }
     println!("results in {}", scene.output.dir.display());
     Ok(())
 }

@@ -292,7 +292,8 @@ pub struct Loading {
     pub velocity: f64,
     /// Smooth (cosine) ramp of the velocity from 0 to v0 over this time (s); 0 = none.
     pub ramp_time: f64,
-    /// Stop when the stress after the peak falls below this fraction of the peak.
+    /// Stop when the stress after the peak falls below this fraction of
+    /// the peak (at both faces); 0 = never (run to `end_strain`/`end_time`).
     pub stop_fraction: f64,
     /// Stop at this engineering strain at the latest.
     pub end_strain: f64,

@@ -44,6 +44,10 @@ pub struct StrengthsArgs {
     /// Print the statistics as JSON instead of text.
     #[arg(long)]
     pub json: bool,
+    /// Draw Figure 2 (the histogram against the Eq. (8) density) as
+    /// `strength_histogram.png` and `.svg` in this folder.
+    #[arg(long, value_name = "DIR")]
+    pub plot: Option<PathBuf>,
 }
 
 /// The statistics `hfdem strengths` reports.
@@ -193,6 +197,19 @@ pub fn run(args: &StrengthsArgs) -> Result<(), Error> {
         std::fs::write(path, histogram_csv(&stats)).map_err(|e| Error::io(path, e))?;
         if !args.json {
             println!("histogram written to {}", path.display());
+        }
+    }
+    if let Some(dir) = &args.plot {
+        let title = format!(
+            "Eq. (8) facet strengths: m0 = {}, m_a = {}, A = {} mm^2",
+            args.m0, args.ma, args.area
+        );
+        crate::study::weibull::histogram_figure(dir, "strength_histogram", &title, &stats)?;
+        if !args.json {
+            println!(
+                "figure written to {}",
+                dir.join("strength_histogram.png").display()
+            );
         }
     }
     Ok(())

@@ -1,0 +1,60 @@
+//! One explicit step (tets, cohesive elements through the kernel, boundary
+//! conditions, node update) on the Table 2 meshes, on one and two threads.
+//! Throughput is in tet-steps, so criterion's time per element is the ns
+//! per tet-step of BENCHMARKS.md.
+//!
+//! Run: `cargo bench -p hfdem-benches --bench step`.
+
+use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
+use hfdem::explicit::Model;
+use hfdem::insertion::insert;
+use hfdem::run::{build_model, scene_mesh, time_step};
+use hfdem::scene::Scene;
+
+/// The default scene's model for `case`, loaded to 30 % of the onset
+/// strain (all cohesive elements still elastic, as for most of a run).
+fn model(case: u8) -> (Model, f64) {
+    let mut scene = Scene::default();
+    scene.mesh.case = case;
+    let mesh = scene_mesh(&scene).unwrap();
+    let cmesh = insert(&mesh, &scene.cohesive.region.region()).unwrap();
+    let (mut model, _, _) = build_model(&scene, &cmesh).unwrap();
+    let dt = time_step(&scene, &model).dt;
+    let strain = 0.3 * 440.0 / 335_000.0;
+    for (u, x) in model.u.iter_mut().zip(&model.x0) {
+        u[2] = strain * x[2];
+    }
+    model.compute_forces(false);
+    (model, dt)
+}
+
+fn bench_step(c: &mut Criterion) {
+    let mut group = c.benchmark_group("explicit_step");
+    group.sample_size(20);
+    for case in [1u8, 2] {
+        let (model, dt) = model(case);
+        group.throughput(Throughput::Elements(model.tets.len() as u64));
+        for threads in [1usize, 2] {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            let mut m = model.clone();
+            group.bench_function(
+                BenchmarkId::new(format!("case{case}"), format!("{threads}threads")),
+                |b| {
+                    pool.install(|| {
+                        b.iter(|| {
+                            m.advance(dt, 1.0);
+                            m.compute_forces(false);
+                        })
+                    })
+                },
+            );
+        }
+    }
+    group.finish();
+}
+
+criterion_group!(benches, bench_step);
+criterion_main!(benches);

@@ -1,0 +1,103 @@
+//! `hfdem bench`: the ns per tet-step of the explicit loop on this
+//! machine, for the Table 2 meshes, on one thread and on all of them.
+
+use std::time::Instant;
+
+use crate::Error;
+use crate::explicit::Model;
+use crate::insertion::insert;
+use crate::run::{build_model, scene_mesh, time_step};
+use crate::scene::Scene;
+
+/// Options of `hfdem bench`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct BenchArgs {
+    /// Table 2 cases to time.
+    #[arg(long, value_delimiter = ',', default_values_t = [1u8, 2])]
+    pub cases: Vec<u8>,
+    /// Steps per timing (after 10 % as many warm-up steps).
+    #[arg(long, default_value_t = 2000)]
+    pub steps: usize,
+}
+
+/// One timing.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct Timing {
+    /// Table 2 case.
+    pub case: u8,
+    /// Tets.
+    pub tets: usize,
+    /// Cohesive elements.
+    pub cohesive: usize,
+    /// Threads used by the loop.
+    pub threads: usize,
+    /// Wall time per tet per step (ns), cohesive elements included.
+    pub ns_per_tet_step: f64,
+    /// Model memory (bytes per tet, cohesive elements included).
+    pub bytes_per_tet: f64,
+}
+
+/// Times `steps` explicit steps of `model` (elastic, loaded to 30 % of the onset strain).
+pub fn time_steps(model: &mut Model, dt: f64, steps: usize) -> f64 {
+    let strain = 0.3 * 440.0 / 335_000.0;
+    for (u, x) in model.u.iter_mut().zip(&model.x0) {
+        u[2] = strain * x[2];
+    }
+    model.compute_forces(false);
+    for _ in 0..steps / 10 {
+        model.advance(dt, 1.0);
+        model.compute_forces(false);
+    }
+    let t = Instant::now();
+    for _ in 0..steps {
+        model.advance(dt, 1.0);
+        model.compute_forces(false);
+    }
+    1e9 * t.elapsed().as_secs_f64() / (steps as f64 * model.tets.len() as f64)
+}
+
+/// Runs `hfdem bench`.
+pub fn run(args: &BenchArgs) -> Result<(), Error> {
+    let all = std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1);
+    println!(
+        "{:>4} {:>7} {:>8} {:>7} {:>14} {:>12}",
+        "case", "tets", "cohesive", "threads", "ns/tet-step", "bytes/tet"
+    );
+    for case in &args.cases {
+        let mut scene = Scene::default();
+        scene.mesh.case = *case;
+        scene.validate()?;
+        let mesh = scene_mesh(&scene)?;
+        let cmesh = insert(&mesh, &scene.cohesive.region.region())?;
+        let (model, _, _) = build_model(&scene, &cmesh)?;
+        let dt = time_step(&scene, &model).dt;
+        let mut threads = vec![1];
+        if all > 1 {
+            threads.push(all);
+        }
+        for n in threads {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(n)
+                .build()
+                .map_err(|e| Error::InvalidValue {
+                    field: "threads".into(),
+                    reason: e.to_string(),
+                })?;
+            let mut m = model.clone();
+            let ns = pool.install(|| time_steps(&mut m, dt, args.steps));
+            let t = Timing {
+                case: *case,
+                tets: m.tets.len(),
+                cohesive: m.cohesive.len(),
+                threads: pool.install(|| m.threads_used()),
+                ns_per_tet_step: ns,
+                bytes_per_tet: m.memory_bytes() as f64 / m.tets.len() as f64,
+            };
+            println!(
+                "{:>4} {:>7} {:>8} {:>7} {:>14.1} {:>12.0}",
+                t.case, t.tets, t.cohesive, t.threads, t.ns_per_tet_step, t.bytes_per_tet
+            );
+        }
+    }
+    Ok(())
+}
