@@ -17,7 +17,7 @@ fn model(case: u8) -> (Model, f64) {
     let mut scene = Scene::default();
     scene.mesh.case = case;
     let mesh = scene_mesh(&scene).unwrap();
-    let cmesh = insert(&mesh, &scene.cohesive.region.region()).unwrap();
+    let cmesh = insert(&mesh, &scene.cohesive.region).unwrap();
     let (mut model, _, _) = build_model(&scene, &cmesh).unwrap();
     let dt = time_step(&scene, &model).dt;
     let strain = 0.3 * 440.0 / 335_000.0;

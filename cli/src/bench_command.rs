@@ -68,7 +68,7 @@ pub fn run(args: &BenchArgs) -> Result<(), Error> {
         scene.mesh.case = *case;
         scene.validate()?;
         let mesh = scene_mesh(&scene)?;
-        let cmesh = insert(&mesh, &scene.cohesive.region.region())?;
+        let cmesh = insert(&mesh, &scene.cohesive.region)?;
         let (model, _, _) = build_model(&scene, &cmesh)?;
         let dt = time_step(&scene, &model).dt;
         let mut threads = vec![1];

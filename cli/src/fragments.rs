@@ -2,29 +2,7 @@
 //! elements that have not failed and through shared nodes (facets without
 //! a cohesive element).
 
-/// Union-find with the smaller root winning (order-independent result).
-#[derive(Debug, Clone)]
-struct Sets(Vec<u32>);
-
-impl Sets {
-    fn find(&mut self, mut x: u32) -> u32 {
-        while self.0[x as usize] != x {
-            let p = self.0[x as usize];
-            self.0[x as usize] = self.0[p as usize];
-            x = p;
-        }
-        x
-    }
-
-    fn union(&mut self, a: u32, b: u32) {
-        let (a, b) = (self.find(a), self.find(b));
-        if a < b {
-            self.0[b as usize] = a;
-        } else if b < a {
-            self.0[a as usize] = b;
-        }
-    }
-}
+use crate::disjoint_sets::DisjointSets;
 
 /// Fragment id of every tet (0.. in order of each fragment's first tet)
 /// and the number of fragments. `links` lists tet pairs still bonded.
@@ -34,7 +12,7 @@ pub fn label(
     n_nodes: usize,
     links: impl Iterator<Item = [u32; 2]>,
 ) -> (Vec<u32>, usize) {
-    let mut sets = Sets((0..n_tets as u32).collect());
+    let mut sets = DisjointSets::new(n_tets);
     for [a, b] in links {
         sets.union(a, b);
     }

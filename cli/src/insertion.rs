@@ -17,11 +17,13 @@
 //! the lower-numbered of the two tets.
 
 use crate::Error;
+use crate::disjoint_sets::DisjointSets;
 use crate::mesh::{FACE_NODES, TetMesh, check_tet_volume, triangle_area_normal};
 
 /// Where to insert cohesive elements. A facet is inside if its centroid is
 /// (bounds inclusive).
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase", deny_unknown_fields)]
 pub enum Region {
     /// Every interior facet (the paper).
     #[default]
@@ -137,29 +139,6 @@ impl CohesiveMesh {
     }
 }
 
-struct UnionFind(Vec<u32>);
-
-impl UnionFind {
-    fn find(&mut self, mut x: u32) -> u32 {
-        while self.0[x as usize] != x {
-            let p = self.0[x as usize];
-            self.0[x as usize] = self.0[p as usize];
-            x = p;
-        }
-        x
-    }
-
-    fn union(&mut self, a: u32, b: u32) {
-        let (a, b) = (self.find(a), self.find(b));
-        // The smaller root wins: keeps the result independent of call order.
-        if a < b {
-            self.0[b as usize] = a;
-        } else if b < a {
-            self.0[a as usize] = b;
-        }
-    }
-}
-
 /// Inserts cohesive elements on the interior facets inside `region` and
 /// splits the nodes accordingly (see the module doc). Fails on an invalid
 /// region, on tets that are inverted or flat, missing node ids, or
@@ -188,7 +167,7 @@ pub fn insert(mesh: &TetMesh, region: &Region) -> Result<CohesiveMesh, Error> {
         [0, 1, 2].map(|a| (p[0][a] + p[1][a] + p[2][a]) / 3.0)
     };
     // Which interior facets get a cohesive element; join corners across the others.
-    let mut uf = UnionFind((0..4 * n_tet as u32).collect());
+    let mut uf = DisjointSets::new(4 * n_tet);
     let mut inserted = Vec::new();
     for &(a, b) in &facets.interior {
         let fa = mesh.face_nodes(a);

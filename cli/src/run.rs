@@ -303,7 +303,7 @@ pub fn run(scene: &Scene, progress: &mut dyn Progress, write: bool) -> Result<Ru
     scene.validate()?;
     let setup = Instant::now();
     let mesh = scene_mesh(scene)?;
-    let cmesh = insert(&mesh, &scene.cohesive.region.region())?;
+    let cmesh = insert(&mesh, &scene.cohesive.region)?;
     let (mut model, strength_range, capped) = build_model(scene, &cmesh)?;
     let ts = time_step(scene, &model);
     let dt = ts.dt;

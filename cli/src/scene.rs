@@ -129,45 +129,6 @@ pub enum Integration {
     Gauss,
 }
 
-/// Where cohesive elements go.
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase", deny_unknown_fields)]
-pub enum RegionScene {
-    /// Every interior facet (the paper).
-    #[default]
-    All,
-    /// None: a continuum.
-    None,
-    /// Facets with centroid in a box (mm).
-    Box {
-        /// Lower corner.
-        min: [f64; 3],
-        /// Upper corner.
-        max: [f64; 3],
-    },
-    /// Facets with centroid in `lo <= x[axis] <= hi` (mm).
-    Slab {
-        /// 0, 1, 2 for x, y, z.
-        axis: usize,
-        /// Lower bound.
-        lo: f64,
-        /// Upper bound.
-        hi: f64,
-    },
-}
-
-impl RegionScene {
-    /// The insertion region.
-    pub fn region(&self) -> Region {
-        match *self {
-            RegionScene::All => Region::All,
-            RegionScene::None => Region::None,
-            RegionScene::Box { min, max } => Region::Box { min, max },
-            RegionScene::Slab { axis, lo, hi } => Region::Slab { axis, lo, hi },
-        }
-    }
-}
-
 /// Softening branch, by name.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -202,7 +163,7 @@ pub struct CohesiveScene {
     /// Facet integration rule.
     pub integration: Integration,
     /// Where cohesive elements are inserted.
-    pub region: RegionScene,
+    pub region: Region,
 }
 
 impl Default for CohesiveScene {
@@ -218,7 +179,7 @@ impl Default for CohesiveScene {
             exponent: p.exponent,
             softening: SofteningScene::Linear,
             integration: Integration::Nodal,
-            region: RegionScene::All,
+            region: Region::All,
         }
     }
 }
@@ -506,7 +467,7 @@ impl Scene {
         if self.output.energy_every == 0 {
             return Err(invalid("output.energy_every", "must be at least 1"));
         }
-        if let RegionScene::Slab { axis, .. } = self.cohesive.region
+        if let Region::Slab { axis, .. } = self.cohesive.region
             && axis > 2
         {
             return Err(invalid("cohesive.region.axis", "must be 0, 1 or 2"));

@@ -475,9 +475,11 @@ impl<T: Real> CohesiveLaw<T> {
     /// Damage (Eq. 2, linear softening by default) is driven by the
     /// largest effective opening and never decreases; the onset (Eqs. 3-4)
     /// and final opening (Eq. 5) use the current mode mix. The dissipated
-    /// energy grows by `Y dD` (`Y = (K1 <d1>^2 + K2 |d_s|^2)/2`) integrated
-    /// exactly along the radial envelope, so proportional loading
-    /// dissipates exactly the Eq. (5) toughness whatever the step size.
+    /// energy grows by `Y dD` (`Y = (K1 <d1>^2 + K2 |d_s|^2)/2`): the part
+    /// of the growth due to a change of mode mix at the current opening,
+    /// the part due to a larger opening integrated exactly along the radial
+    /// envelope, so proportional loading dissipates exactly the Eq. (5)
+    /// toughness whatever the step size.
     ///
     /// Non-finite openings and inadmissible strengths leave the state
     /// unchanged, return zero traction and are reported in `status`.
@@ -535,14 +537,26 @@ impl<T: Real> CohesiveLaw<T> {
             let dc = self.final_dir(dm0, n, m);
             let trial = self.damage_at(dmax, dm0, dc);
             if trial > old.damage {
-                let lo = self.envelope_opening(old.damage, dm0, dc);
-                let hi = self.envelope_opening(trial, dm0, dc);
-                // Radial-exact dissipation, scaled to the current opening.
+                // Split the damage growth in two. (a) A change of mode mix
+                // at the old largest opening, at about constant opening:
+                // it dissipates Y dD with Y = (K1 <d1>^2 + K2 |d_s|^2)/2 at
+                // the current opening. (b) Growth of delta_max along the
+                // current direction: Eq. (6) integrated exactly along the
+                // radial envelope, scaled to the current opening, so that
+                // proportional loading dissipates exactly the Eq. (5)
+                // toughness whatever the step size.
                 let k_eff = n * n * self.params.normal_stiffness + m * m * self.params.shear_stiffness;
+                let mid = self
+                    .damage_at(old.max_opening, dm0, dc)
+                    .max(old.damage)
+                    .min(trial);
+                let mode_change = T::HALF * k_eff * de * de * (mid - old.damage);
+                let lo = self.envelope_opening(mid, dm0, dc);
+                let hi = self.envelope_opening(trial, dm0, dc);
                 let scale = if de < dmax { de / dmax } else { T::ONE };
-                let gain = T::HALF * k_eff * scale * scale * self.envelope_integral(lo, hi, dm0, dc);
+                let radial = T::HALF * k_eff * scale * scale * self.envelope_integral(lo, hi, dm0, dc);
                 state.damage = trial;
-                state.dissipated += gain.max(T::ZERO);
+                state.dissipated += (mode_change + radial).max(T::ZERO);
             }
         }
         Update {

@@ -86,6 +86,8 @@ pub struct Weibull<T> {
     inv_modulus: T,
     /// -1/m_a: the exponent of A/A0 in the strength scale.
     area_exponent: T,
+    /// ln sigma_0, computed once.
+    ln_scale: f64,
 }
 
 /// Converts 64 random bits to a uniform number in the open interval (0, 1).
@@ -116,6 +118,7 @@ impl<T: Real> Weibull<T> {
             params,
             inv_modulus: T::ONE / params.modulus,
             area_exponent: -T::ONE / params.area_modulus,
+            ln_scale: libm::log(params.scale.to_f64()),
         })
     }
 
@@ -149,7 +152,7 @@ impl<T: Real> Weibull<T> {
         Self::check_area(area)?;
         let p = &self.params;
         let log_area = libm::log(area.to_f64() / p.ref_area.to_f64());
-        Ok(libm::log(p.scale.to_f64()) + self.area_exponent.to_f64() * log_area)
+        Ok(self.ln_scale + self.area_exponent.to_f64() * log_area)
     }
 
     /// The Weibull cumulative hazard `H = (A/A0)^(m0/ma) (s/s0)^m0` of Eq. (8).

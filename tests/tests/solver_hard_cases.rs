@@ -40,9 +40,10 @@
 use std::path::{Path, PathBuf};
 
 use hfdem::fragments;
+use hfdem::insertion::Region;
 use hfdem::insertion::insert;
 use hfdem::run::{Quiet, RunResult, build_model, run, scene_mesh, time_step, top_velocity};
-use hfdem::scene::{RegionScene, Scene};
+use hfdem::scene::Scene;
 use hfdem::strength::assign_strengths;
 use hfdem_kernel::{CohesiveLaw, Weibull};
 
@@ -110,7 +111,7 @@ fn run_checked(name: &str, scene: &Scene) -> RunResult {
 }
 
 fn critical_step(scene: &Scene) -> f64 {
-    let cmesh = insert(&scene_mesh(scene).unwrap(), &scene.cohesive.region.region()).unwrap();
+    let cmesh = insert(&scene_mesh(scene).unwrap(), &scene.cohesive.region).unwrap();
     let (model, _, _) = build_model(scene, &cmesh).unwrap();
     time_step(scene, &model).critical
 }
@@ -145,7 +146,7 @@ fn m0_2_caps_strong_facets() {
     let r = run_checked("m0 = 2", &scene);
     let s = &r.summary;
     // Independent count of the strengths the law cannot take.
-    let cmesh = insert(&scene_mesh(&scene).unwrap(), &scene.cohesive.region.region()).unwrap();
+    let cmesh = insert(&scene_mesh(&scene).unwrap(), &scene.cohesive.region).unwrap();
     let w = Weibull::new(scene.weibull.params()).unwrap();
     let law = CohesiveLaw::new(scene.cohesive.params(), scene.cohesive.softening()).unwrap();
     let sampled = assign_strengths(&cmesh, &w, scene.seed).unwrap();
@@ -202,7 +203,7 @@ fn ten_metres_per_second_fragments() {
     assert!(r.summary.fragments > 2, "{} fragments", r.summary.fragments);
     assert!((r.summary.fragment_volume_total - r.summary.volume).abs() < 1e-9 * r.summary.volume);
     // The same model driven to 1 % strain by hand.
-    let cmesh = insert(&scene_mesh(&scene).unwrap(), &scene.cohesive.region.region()).unwrap();
+    let cmesh = insert(&scene_mesh(&scene).unwrap(), &scene.cohesive.region).unwrap();
     let (mut model, _, _) = build_model(&scene, &cmesh).unwrap();
     let dt = time_step(&scene, &model).dt;
     let [lx, ly, lz] = model.size;
@@ -289,7 +290,7 @@ fn single_tet_pair_at(safety: f64) {
 #[test]
 fn no_cohesive_elements() {
     let mut scene = Scene::default();
-    scene.cohesive.region = RegionScene::None;
+    scene.cohesive.region = Region::None;
     scene.loading.velocity = 300.0;
     scene.loading.end_strain = 1e-3;
     let r = run_checked("no cohesive", &scene);
