@@ -268,6 +268,13 @@ impl<T: Real> CohesiveLaw<T> {
         let ratio = params.shear_strength / params.normal_strength;
         let margin = T::ONE + T::from_f64(MIN_SOFTENING);
         let two = T::ONE + T::ONE;
+        // Why the two pure modes suffice (gamma >= 1): with x = beta^2,
+        // delta_c/delta_m^0 = 2 (ds0^2 + x d10^2) / (d10^2 ds0^2 N(x)),
+        // N(x) = ((K1/G1c)^g + (x K2/Gsc)^g)^(1/g) <= K1/G1c + x K2/Gsc
+        // (Minkowski, g >= 1). The bound is a ratio of two linear
+        // functions of x, hence monotone, and equals the exact ratio at
+        // x = 0 and x -> infinity: the ratio is never below the smaller
+        // of its pure mode I and pure shear values.
         // Mode I: delta_c/delta_1^0 = 2 G1c K1 / s^2 >= 1 + margin.
         let limit_normal = (two * params.normal_toughness * params.normal_stiffness / margin).sqrt();
         // Shear: 2 Gsc K2 / (s ratio)^2 >= 1 + margin.
