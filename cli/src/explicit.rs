@@ -24,12 +24,14 @@ use crate::solid::{self, Elastic, TetGeometry};
 pub const CHUNK: usize = 2048;
 
 /// Tets per part (about; fixed, so results do not depend on threads).
-pub const PART_TETS: usize = 320;
+/// Larger parts leave fewer elements crossing parts, which are assembled
+/// serially: on Case 4, 320 tets per part gave 86.0/50.5 ns per tet-step
+/// (1/2 threads), 1024 gives 62.4/36.8 ns.
+pub const PART_TETS: usize = 1024;
 
 /// Models with fewer parts run on one thread: below it the cost of
-/// waking the pool exceeds the work (measured on Case 1, 3 parts: 61 ns
-/// per tet-step on one thread, 72 ns on two).
-pub const PARALLEL_PARTS: usize = 6;
+/// waking the pool exceeds the work.
+pub const PARALLEL_PARTS: usize = 3;
 
 /// A contiguous range of tets and the nodes they own, with the cohesive
 /// elements that touch only those nodes.
