@@ -270,6 +270,18 @@ pub struct Record {
 }
 
 impl Record {
+    /// The stress-strain curve as a plot line (strain in 10^-3, MPa).
+    pub fn curve_series(&self, label: String, color: usize) -> figures::Series {
+        figures::Series {
+            label,
+            color,
+            kind: figures::Kind::Line,
+            points: self.curve.iter().map(|p| (p[0] * 1e3, p[1])).collect(),
+        }
+    }
+}
+
+impl Record {
     /// The record with wall times zeroed (see [`Measures::without_timing`]).
     pub fn without_timing(&self) -> Self {
         Record {

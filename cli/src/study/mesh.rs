@@ -104,15 +104,14 @@ impl MeshStudy {
                 .zip(records)
                 .filter(|(s, _)| s.series == *series)
                 .filter_map(|(s, r)| Some((s, r.as_ref()?)))
-                .map(|(s, r)| Series {
-                    label: format!("case {} seed {}", s.scene.mesh.case, s.seed),
-                    color: self
-                        .cases
-                        .iter()
-                        .position(|c| *c == s.scene.mesh.case)
-                        .unwrap_or(0),
-                    kind: Kind::Line,
-                    points: r.curve.iter().map(|p| (p[0] * 1e3, p[1])).collect(),
+                .map(|(s, r)| {
+                    r.curve_series(
+                        format!("case {} seed {}", s.scene.mesh.case, s.seed),
+                        self.cases
+                            .iter()
+                            .position(|c| *c == s.scene.mesh.case)
+                            .unwrap_or(0),
+                    )
                 })
                 .collect();
             let title = format!(

@@ -219,15 +219,14 @@ impl WeibullStudy {
             .iter()
             .zip(records)
             .filter_map(|(s, r)| Some((s, r.as_ref()?)))
-            .map(|(s, r)| Series {
-                label: format!("m0 = {} seed {}", s.scene.weibull.modulus, s.seed),
-                color: self
-                    .moduli
-                    .iter()
-                    .position(|m| *m == s.scene.weibull.modulus)
-                    .unwrap_or(0),
-                kind: Kind::Line,
-                points: r.curve.iter().map(|p| (p[0] * 1e3, p[1])).collect(),
+            .map(|(s, r)| {
+                r.curve_series(
+                    format!("m0 = {} seed {}", s.scene.weibull.modulus, s.seed),
+                    self.moduli
+                        .iter()
+                        .position(|m| *m == s.scene.weibull.modulus)
+                        .unwrap_or(0),
+                )
             })
             .collect();
         plot(
