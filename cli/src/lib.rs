@@ -7,6 +7,7 @@
 pub mod bench_command;
 pub mod cohesive;
 pub mod disjoint_sets;
+pub mod drive;
 pub mod error;
 pub mod explicit;
 pub mod fragments;

@@ -19,7 +19,7 @@ enum Command {
     /// Build or import a tetrahedral mesh and report its Table 2 statistics.
     Mesh(hfdem::mesh_command::MeshArgs),
     /// The paper's studies (mesh, weibull), speed against error (pareto), merge of shards.
-    Study(hfdem::study_command::StudyArgs),
+    Study(Box<hfdem::study_command::StudyArgs>),
 }
 
 fn main() -> std::process::ExitCode {

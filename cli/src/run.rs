@@ -8,6 +8,7 @@ use hfdem_kernel::{CohesiveLaw, Weibull};
 use serde::Serialize;
 
 use crate::Error;
+use crate::drive::Drive;
 use crate::explicit::{Energy, Model, ModelSpec};
 use crate::fragments;
 use crate::gmsh::read_msh;
@@ -68,6 +69,9 @@ pub struct Summary {
     pub time: f64,
     /// Why the loop stopped.
     pub stop: StopReason,
+    /// Adaptive loading: where the slow-down to v0 began (none without a
+    /// fast phase, or if nothing was damaged).
+    pub slow_down: Option<SlowDown>,
     /// Tensile strength: the peak engineering stress (MPa).
     pub strength: f64,
     /// Strain at the peak.
@@ -161,6 +165,20 @@ impl Progress for Quiet {
 /// Steps between fragment counts while the specimen is unloaded after the peak.
 const FRAGMENT_CHECK: u64 = 50;
 
+/// Steps between looks for the first damage while adaptive loading is fast.
+pub const DAMAGE_CHECK: u64 = 10;
+
+/// Where adaptive loading began to slow down: the first damage.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SlowDown {
+    /// Time (s).
+    pub time: f64,
+    /// Step.
+    pub step: u64,
+    /// Engineering strain.
+    pub strain: f64,
+}
+
 /// Builds the tet mesh a scene asks for.
 pub fn scene_mesh(scene: &Scene) -> Result<TetMesh, Error> {
     if let Some(path) = &scene.mesh.file {
@@ -196,14 +214,10 @@ pub fn scene_mesh(scene: &Scene) -> Result<TetMesh, Error> {
     box_mesh(&spec)
 }
 
-/// Velocity of the top face at time `t` (mm/s): v0, or a cosine ramp to it.
-pub fn top_velocity(scene: &Scene, t: f64) -> f64 {
-    let l = &scene.loading;
-    if l.ramp_time > 0.0 && t < l.ramp_time {
-        0.5 * l.velocity * (1.0 - (std::f64::consts::PI * t / l.ramp_time).cos())
-    } else {
-        l.velocity
-    }
+/// The top-face drive of a scene on its model (the default slow-down
+/// lasts two wave transits of the model's height).
+pub fn drive(scene: &Scene, model: &Model) -> Drive {
+    Drive::new(&scene.loading, model.size[2] / scene.elastic().wave_speed())
 }
 
 /// The model of a scene's cohesive mesh, with its capped strengths.
@@ -325,7 +339,9 @@ pub fn run(scene: &Scene, progress: &mut dyn Progress, write: bool) -> Result<Ru
     // The top face starts at its prescribed velocity (v0, or 0 with a
     // ramp): an initial condition, whose kinetic energy counts as work
     // done on the specimen, not an impulse in the first step's reaction.
-    let v_start = top_velocity(scene, 0.0);
+    let mut drive = drive(scene, &model);
+    let mut slow_down: Option<SlowDown> = None;
+    let v_start = drive.velocity(0.0);
     for i in &model.top {
         model.v[*i as usize][2] = v_start;
     }
@@ -340,7 +356,17 @@ pub fn run(scene: &Scene, progress: &mut dyn Progress, write: bool) -> Result<Ru
     let mut scale = 0.0f64;
     let stop;
     loop {
-        let v_top = top_velocity(scene, t + 0.5 * dt);
+        // Adaptive loading: the first damage (looked for every
+        // DAMAGE_CHECK steps) starts the slow-down to v0.
+        if drive.awaits_damage() && step.is_multiple_of(DAMAGE_CHECK) && count_damage(&model).0 > 0 {
+            drive.damage_began(t);
+            slow_down = Some(SlowDown {
+                time: t,
+                step,
+                strain: model.u[model.top[0] as usize][2] / lz,
+            });
+        }
+        let v_top = drive.velocity(t + 0.5 * dt);
         model.advance(dt, v_top);
         t += dt;
         step += 1;
@@ -542,6 +568,7 @@ pub fn run(scene: &Scene, progress: &mut dyn Progress, write: bool) -> Result<Ru
         steps: step,
         time: t,
         stop,
+        slow_down,
         strength: peak.0,
         strain_at_peak: peak.1,
         modulus: output::fit_modulus(&rows, peak.2, 0.1, 0.5),

@@ -251,8 +251,15 @@ impl WeibullScene {
 pub struct Loading {
     /// Top-face velocity v0 along z (mm/s).
     pub velocity: f64,
-    /// Smooth (cosine) ramp of the velocity from 0 to v0 over this time (s); 0 = none.
+    /// Smooth (cosine) ramp of the velocity from 0 over this time (s); 0 = none.
     pub ramp_time: f64,
+    /// Adaptive loading: the top moves at this velocity (mm/s) while no
+    /// cohesive element is damaged, then slows down to `velocity` along a
+    /// cosine over `slow_down_time`; 0 = off (v0 throughout).
+    pub fast_velocity: f64,
+    /// Duration of the slow-down (s); 0 = two dilatational wave transits
+    /// of the specimen height (see `drive::SLOW_DOWN_TRANSITS`).
+    pub slow_down_time: f64,
     /// Stop when the stress after the peak falls below this fraction of
     /// the peak (at both faces); 0 = never (run to `end_strain`/`end_time`).
     pub stop_fraction: f64,
@@ -267,6 +274,8 @@ impl Default for Loading {
         Loading {
             velocity: 1.0,
             ramp_time: 0.0,
+            fast_velocity: 0.0,
+            slow_down_time: 0.0,
             stop_fraction: 0.05,
             end_strain: 0.01,
             end_time: 0.0,
@@ -295,6 +304,11 @@ pub struct TimeScene {
     pub safety: f64,
     /// alpha of Eq. (9).
     pub alpha: f64,
+    /// Mass scaling: every lumped mass (and so the density the model and
+    /// Eq. (9) see) times this factor, which lengthens the critical step
+    /// by its square root; 1 = none. Quasi-statically it acts like loading
+    /// sqrt(factor) times faster at the same number of steps.
+    pub mass_scaling: f64,
 }
 
 impl Default for TimeScene {
@@ -303,6 +317,7 @@ impl Default for TimeScene {
             rule: StepRule::Critical,
             safety: 0.9,
             alpha: 0.1,
+            mass_scaling: 1.0,
         }
     }
 }
@@ -396,12 +411,13 @@ impl Scene {
         Self::from_toml(&text, path)
     }
 
-    /// The elastic material.
+    /// The elastic material as the model sees it: the density is
+    /// `material.density x time.mass_scaling`.
     pub fn elastic(&self) -> Elastic {
         Elastic {
             youngs: self.material.youngs_modulus,
             poisson: self.material.poisson_ratio,
-            density: self.material.density,
+            density: self.material.density * self.time.mass_scaling,
         }
     }
 
@@ -449,6 +465,18 @@ impl Scene {
         if !(l.ramp_time.is_finite() && l.ramp_time >= 0.0) {
             return Err(invalid("loading.ramp_time", "must be finite and >= 0"));
         }
+        if !l.fast_velocity.is_finite() || (l.fast_velocity != 0.0 && l.fast_velocity * l.velocity < 0.0) {
+            return Err(invalid(
+                "loading.fast_velocity",
+                format!(
+                    "{} must be finite and 0 (off) or of the sign of loading.velocity",
+                    l.fast_velocity
+                ),
+            ));
+        }
+        if !(l.slow_down_time.is_finite() && l.slow_down_time >= 0.0) {
+            return Err(invalid("loading.slow_down_time", "must be finite and >= 0"));
+        }
         if !(l.stop_fraction >= 0.0 && l.stop_fraction < 1.0) {
             return Err(invalid("loading.stop_fraction", "must lie in [0, 1)"));
         }
@@ -461,6 +489,7 @@ impl Scene {
             return Err(invalid("time.safety", format!("{} must lie in (0, 1]", t.safety)));
         }
         positive("time.alpha", t.alpha)?;
+        positive("time.mass_scaling", t.mass_scaling)?;
         if self.output.rows_per_onset_strain == 0 {
             return Err(invalid("output.rows_per_onset_strain", "must be at least 1"));
         }
@@ -503,6 +532,8 @@ mod tests {
             ("[mesh]\nh = 3.0\n", "mesh.h"),
             ("[loading]\nvelocity = nan\n", "loading.velocity"),
             ("[time]\nsafety = 1.5\n", "time.safety"),
+            ("[time]\nmass_scaling = 0.0\n", "time.mass_scaling"),
+            ("[loading]\nfast_velocity = -5.0\n", "loading.fast_velocity"),
             ("[cohesive]\nnormal_strength = 5000.0\n", "cohesive"),
         ];
         for (text, field) in cases {

@@ -114,6 +114,19 @@ impl Plan {
         }
     }
 
+    /// True if a study folder planned as `old` can be resumed with this
+    /// plan: every run both plans share has the same name and scene. For
+    /// mesh and Weibull studies the plans must be equal; a Pareto study
+    /// may add settings and seeds (its run names encode every knob except
+    /// the base scene, the first seed, the reference and the ramp
+    /// fraction, which must stay).
+    pub fn resumes(&self, old: &Plan) -> bool {
+        match (self, old) {
+            (Plan::Pareto(new), Plan::Pareto(old)) => new.resumes(old),
+            _ => self == old,
+        }
+    }
+
     /// The study's name.
     pub fn kind(&self) -> &'static str {
         match self {
@@ -400,7 +413,7 @@ pub fn execute(plan: &Plan, dir: &Path, how: Execute) -> Result<(Vec<Option<Reco
     std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
     let specs = plan.specs(dir)?;
     let plan_path = dir.join(PLAN);
-    if plan_path.exists() && read_plan(dir).ok().as_ref() != Some(plan) {
+    if plan_path.exists() && !read_plan(dir).is_ok_and(|old| plan.resumes(&old)) {
         return Err(Error::InvalidValue {
             field: "--out".into(),
             reason: format!(

@@ -148,6 +148,15 @@ pub struct ParetoArgs {
     /// v0 (mm/s) of the time step, integration and mesh knobs (default: the reference v0).
     #[arg(long)]
     pub knob_v0: Option<f64>,
+    /// Adaptive loading: fast velocities (mm/s) until the first damage, each tried at every `--adaptive-v0`.
+    #[arg(long, value_delimiter = ',')]
+    pub fast_v0: Vec<f64>,
+    /// The v0 (mm/s) adaptive loading slows down to (default: the knob v0).
+    #[arg(long, value_delimiter = ',')]
+    pub adaptive_v0: Vec<f64>,
+    /// Mass scaling factors tried at the knob v0.
+    #[arg(long, value_delimiter = ',')]
+    pub mass_scalings: Vec<f64>,
 }
 
 /// Options of `hfdem study merge`.
@@ -237,6 +246,9 @@ pub fn plan(kind: &StudyKind) -> Result<Option<(Plan, PathBuf, Execute)>, Error>
                 other_integration: !a.no_integration,
                 cases: a.cases.clone(),
                 knob_velocity: a.knob_v0,
+                fast_velocities: a.fast_v0.clone(),
+                adaptive_velocities: a.adaptive_v0.clone(),
+                mass_scalings: a.mass_scalings.clone(),
             }),
             a.common.out("study-pareto"),
             a.common.how()?,

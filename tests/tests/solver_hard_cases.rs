@@ -42,7 +42,7 @@ use std::path::{Path, PathBuf};
 use hfdem::fragments;
 use hfdem::insertion::Region;
 use hfdem::insertion::insert;
-use hfdem::run::{Quiet, RunResult, build_model, run, scene_mesh, time_step, top_velocity};
+use hfdem::run::{Quiet, RunResult, build_model, drive, run, scene_mesh, time_step};
 use hfdem::scene::Scene;
 use hfdem::strength::assign_strengths;
 use hfdem_kernel::{CohesiveLaw, Weibull};
@@ -206,12 +206,13 @@ fn ten_metres_per_second_fragments() {
     let cmesh = insert(&scene_mesh(&scene).unwrap(), &scene.cohesive.region).unwrap();
     let (mut model, _, _) = build_model(&scene, &cmesh).unwrap();
     let dt = time_step(&scene, &model).dt;
+    let drive = drive(&scene, &model);
     let [lx, ly, lz] = model.size;
     let (mut t, mut work, mut reaction_prev, mut v_prev) = (0.0, 0.0, 0.0, 0.0);
     model.compute_forces(false);
     let mut steps = 0;
     while model.u[model.top[0] as usize][2] < scene.loading.end_strain * lz {
-        let v = top_velocity(&scene, t + 0.5 * dt);
+        let v = drive.velocity(t + 0.5 * dt);
         model.advance(dt, v);
         t += dt;
         steps += 1;

@@ -209,6 +209,9 @@ fn pareto_study_table_chart_and_recommendation_works() {
         other_integration: false,
         cases: vec![],
         knob_velocity: None,
+        fast_velocities: vec![],
+        adaptive_velocities: vec![],
+        mass_scalings: vec![],
     });
     let dir = temp("pareto");
     let (records, ex) = execute(&plan, &dir, quiet(Shard::default())).unwrap();
@@ -236,6 +239,29 @@ fn pareto_study_table_chart_and_recommendation_works() {
     assert!(reference.contains(",0.000000e0,"), "{reference}");
     let report = std::fs::read_to_string(dir.join("report.md")).unwrap();
     assert!(report.contains("## Recommendation"));
+    // Settings may be added to a Pareto folder: only the new ones run.
+    let Plan::Pareto(first) = &plan else {
+        unreachable!()
+    };
+    let more = Plan::Pareto(ParetoStudy {
+        mass_scalings: vec![4.0],
+        fast_velocities: vec![3000.0],
+        ..first.clone()
+    });
+    let (records, ex) = execute(&more, &dir, quiet(Shard::default())).unwrap();
+    assert_eq!((ex.executed, ex.skipped), (2, 4));
+    assert!(records.iter().all(Option::is_some));
+    let csv = std::fs::read_to_string(dir.join("pareto.csv")).unwrap();
+    assert!(
+        csv.contains("\nv0-300-fast-3000,") && csv.contains("\nmass-4,"),
+        "{csv}"
+    );
+    // Another reference is another study.
+    let other = Plan::Pareto(ParetoStudy {
+        reference_safety: 0.4,
+        ..first.clone()
+    });
+    assert!(execute(&other, &dir, quiet(Shard::default())).is_err());
     let _ = std::fs::remove_dir_all(dir);
 }
 

@@ -44,6 +44,16 @@ pub struct Knobs {
     pub case: u8,
     /// Cohesive integration.
     pub integration: Integration,
+    /// Adaptive loading: fast velocity until the first damage (mm/s); 0 = off.
+    #[serde(default)]
+    pub fast_velocity: f64,
+    /// Mass scaling factor (1 = none).
+    #[serde(default = "unit")]
+    pub mass_scaling: f64,
+}
+
+fn unit() -> f64 {
+    1.0
 }
 
 /// One setting of the sweep.
@@ -85,9 +95,31 @@ pub struct ParetoStudy {
     pub cases: Vec<u8>,
     /// v0 of the time step, integration and mesh knobs (default: the reference v0).
     pub knob_velocity: Option<f64>,
+    /// Adaptive loading: fast velocities (mm/s), each tried at every v0 of
+    /// `adaptive_velocities`.
+    #[serde(default)]
+    pub fast_velocities: Vec<f64>,
+    /// The v0 (mm/s) adaptive loading is tried at (empty: the knob v0),
+    /// at the reference time step.
+    #[serde(default)]
+    pub adaptive_velocities: Vec<f64>,
+    /// Mass scaling factors tried at `knob_velocity`.
+    #[serde(default)]
+    pub mass_scalings: Vec<f64>,
 }
 
 impl ParetoStudy {
+    /// True if a folder planned as `old` can be resumed with this plan:
+    /// same base scene, first seed, reference and ramp fraction (the run
+    /// names encode every other knob, so settings and seeds may be added).
+    pub fn resumes(&self, old: &ParetoStudy) -> bool {
+        self.ensemble.base == old.ensemble.base
+            && self.ensemble.first_seed == old.ensemble.first_seed
+            && self.reference_velocity == old.reference_velocity
+            && self.reference_safety == old.reference_safety
+            && self.ramp_fraction == old.ramp_fraction
+    }
+
     /// The reference knobs.
     pub fn reference(&self) -> Knobs {
         let b = &self.ensemble.base;
@@ -98,6 +130,8 @@ impl ParetoStudy {
             safety: self.reference_safety,
             case: b.mesh.case,
             integration: b.cohesive.integration,
+            fast_velocity: 0.0,
+            mass_scaling: b.time.mass_scaling,
         }
     }
 
@@ -202,6 +236,34 @@ impl ParetoStudy {
         for &c in &self.cases {
             push(format!("case-{c}{suffix}"), "mesh", Knobs { case: c, ..at });
         }
+        let adaptive_at = if self.adaptive_velocities.is_empty() {
+            vec![kv]
+        } else {
+            self.adaptive_velocities.clone()
+        };
+        for &v in &adaptive_at {
+            for &fast in &self.fast_velocities {
+                push(
+                    format!("v0-{}-fast-{}", tag(v), tag(fast)),
+                    "adaptive loading",
+                    Knobs {
+                        velocity: v,
+                        fast_velocity: fast,
+                        ..r
+                    },
+                );
+            }
+        }
+        for &m in &self.mass_scalings {
+            push(
+                format!("mass-{}{suffix}", tag(m)),
+                "mass scaling",
+                Knobs {
+                    mass_scaling: m,
+                    ..at
+                },
+            );
+        }
         out
     }
 
@@ -221,6 +283,8 @@ impl ParetoStudy {
         s.mesh.h = None;
         s.mesh.file = None;
         s.cohesive.integration = k.integration;
+        s.loading.fast_velocity = k.fast_velocity;
+        s.time.mass_scaling = k.mass_scaling;
         s
     }
 
@@ -335,7 +399,7 @@ impl ParetoStudy {
         out.push_str("## Per setting\n\n");
         out.push_str(&group_table(&stats));
         out.push_str(
-            "\n## Knobs not swept\n\n- f32 against f64: the solver is f64 only (the kernel is generic, the explicit loop is not), so there is no precision knob in the scene yet.\n- Mass scaling and adaptive loading (fast while nothing is damaged, slow once damage starts): not in the solver yet; each would be one more knob here.\n- The mesh knob changes the flaws too (another mesh, other facets), so its error mixes discretisation and realization.\n\n## Files\n\n- `pareto.csv`, `pareto.json`: the table; `pareto.png/svg`: wall time against strength error (log-log), Pareto front marked.\n- `runs.csv`, `groups.csv`, `results.json`, `runs/<id>/result.json` (with each run's stress-strain curve).\n",
+            "\n## Knobs not swept\n\n- f32 against f64: the solver is f64 only (the kernel is generic, the explicit loop is not), so there is no precision knob in the scene yet.\n- Adaptive loading (`--fast-v0` at `--adaptive-v0`: fast while nothing is damaged, a slow-down of two wave transits to v0 once damage starts) and mass scaling (`--mass-scalings`, at the knob v0) are knobs when asked for; a setting absent from the table was not asked for. Mass scaling by f is the same scene as v0 x sqrt(f) unscaled (same steps, same curve: `tests/tests/solver_loading_knobs.rs`).\n- The mesh knob changes the flaws too (another mesh, other facets), so its error mixes discretisation and realization.\n\n## Files\n\n- `pareto.csv`, `pareto.json`: the table; `pareto.png/svg`: wall time against strength error (log-log), Pareto front marked.\n- `runs.csv`, `groups.csv`, `results.json`, `runs/<id>/result.json` (with each run's stress-strain curve).\n",
         );
         crate::output::write_text(dir, "report.md", &out)?;
         Ok(())
@@ -651,6 +715,9 @@ mod tests {
             other_integration: true,
             cases: vec![1, 2],
             knob_velocity: None,
+            fast_velocities: vec![100.0],
+            adaptive_velocities: vec![],
+            mass_scalings: vec![4.0],
         };
         let s = p.settings();
         assert_eq!(s[0].name, "reference");
@@ -662,7 +729,10 @@ mod tests {
             );
         }
         // v0 {1, 10} x ramp {no, yes} x safety {0.5, 0.9} minus the reference, then
-        // safety 0.9 at v0 = 1 is a duplicate, paper rule, gauss, case 2.
-        assert_eq!(s.len(), 8 + 3);
+        // safety 0.9 at v0 = 1 is a duplicate, paper rule, gauss, case 2,
+        // adaptive loading at v0 = 1, mass scaling.
+        assert_eq!(s.len(), 8 + 3 + 2);
+        assert_eq!(s[11].name, "v0-1-fast-100");
+        assert_eq!(s[12].name, "mass-4");
     }
 }
