@@ -8,7 +8,7 @@
 //! - relative errors of the strength, the modulus and the dissipated
 //!   energy: |x - x_ref| / |x_ref|;
 //! - the relative L2 distance of the stress-strain curves up to the
-//!   reference peak, on a uniform strain grid with linear interpolation:
+//!   earlier of the two peaks, on a uniform strain grid with linear interpolation:
 //!   sqrt(sum (s - s_ref)^2 / sum s_ref^2).
 //!
 //! The table, a log-log chart of wall time against strength error with the
@@ -100,7 +100,7 @@ pub struct ParetoStudy {
     #[serde(default)]
     pub fast_velocities: Vec<f64>,
     /// The v0 (mm/s) adaptive loading is tried at (empty: the knob v0),
-    /// at the reference time step.
+    /// at the reference safety and each of `velocity_safeties`.
     #[serde(default)]
     pub adaptive_velocities: Vec<f64>,
     /// Mass scaling factors tried at `knob_velocity`.
@@ -241,17 +241,26 @@ impl ParetoStudy {
         } else {
             self.adaptive_velocities.clone()
         };
-        for &v in &adaptive_at {
-            for &fast in &self.fast_velocities {
-                push(
-                    format!("v0-{}-fast-{}", tag(v), tag(fast)),
-                    "adaptive loading",
-                    Knobs {
-                        velocity: v,
-                        fast_velocity: fast,
-                        ..r
-                    },
-                );
+        // Like the v0 sweep: at the reference step and each velocity safety;
+        // a fast velocity no faster than v0 is no adaptive loading.
+        for &safety in &safeties {
+            for &v in &adaptive_at {
+                for &fast in self.fast_velocities.iter().filter(|f| f.abs() > v.abs()) {
+                    let mut name = format!("v0-{}-fast-{}", tag(v), tag(fast));
+                    if safety != r.safety {
+                        let _ = write!(name, "-safety-{}", tag(safety));
+                    }
+                    push(
+                        name,
+                        "adaptive loading",
+                        Knobs {
+                            velocity: v,
+                            fast_velocity: fast,
+                            safety,
+                            ..r
+                        },
+                    );
+                }
             }
         }
         for &m in &self.mass_scalings {
@@ -601,7 +610,7 @@ pub struct ParetoRow {
     pub modulus_error: Option<f64>,
     /// Mean relative error of the dissipated energy.
     pub dissipated_error: Option<f64>,
-    /// Mean relative L2 distance of the curves up to the reference peak.
+    /// Mean relative L2 distance of the curves up to the earlier of the two peaks.
     pub curve_error: Option<f64>,
     /// On the Pareto front of (wall time, strength error).
     pub front: bool,
@@ -663,17 +672,22 @@ fn interpolate(curve: &[[f64; 2]], x: f64) -> f64 {
 }
 
 /// Relative L2 distance between two stress-strain curves over strains from
-/// 0 to the reference peak, on 200 uniform strain points:
-/// sqrt(sum (s - s_ref)^2 / sum s_ref^2). `None` if either curve is empty.
+/// 0 to the earlier of their two peaks, on 200 uniform strain points:
+/// sqrt(sum (s - s_ref)^2 / sum s_ref^2). Up to the earlier peak, because
+/// the stress of a brittle specimen falls by hundreds of MPa within a
+/// strain of 1e-5 after its peak: a curve peaking 0.3 % earlier would
+/// otherwise be compared post-peak and score 14 %, a figure about the
+/// peak strain rather than the curve. `None` if either curve is empty.
 pub fn curve_distance(curve: &[[f64; 2]], reference: &[[f64; 2]]) -> Option<f64> {
-    let peak = reference.iter().copied().max_by(|a, b| a[1].total_cmp(&b[1]))?;
-    if curve.is_empty() || !(peak[0] > 0.0) {
+    let peak_of = |c: &[[f64; 2]]| c.iter().copied().max_by(|a, b| a[1].total_cmp(&b[1]));
+    let end = peak_of(reference)?[0].min(peak_of(curve)?[0]);
+    if !(end > 0.0) {
         return None;
     }
     let n = 200;
     let (mut num, mut den) = (0.0, 0.0);
     for i in 1..=n {
-        let x = peak[0] * i as f64 / n as f64;
+        let x = end * i as f64 / n as f64;
         let r = interpolate(reference, x);
         let d = interpolate(curve, x) - r;
         num += d * d;
@@ -694,6 +708,10 @@ mod tests {
         assert!((curve_distance(&b, &a).unwrap() - 0.1).abs() < 1e-12);
         assert!(curve_distance(&[], &a).is_none());
         assert_eq!(interpolate(&a, 0.5e-4), 15.0);
+        // A curve that peaks earlier and drops is compared up to its peak.
+        let mut c = a[..8].to_vec();
+        c.push([8e-4, 0.0]);
+        assert_eq!(curve_distance(&c, &a), Some(0.0));
     }
 
     #[test]
@@ -715,7 +733,7 @@ mod tests {
             other_integration: true,
             cases: vec![1, 2],
             knob_velocity: None,
-            fast_velocities: vec![100.0],
+            fast_velocities: vec![1.0, 100.0],
             adaptive_velocities: vec![],
             mass_scalings: vec![4.0],
         };
@@ -730,9 +748,11 @@ mod tests {
         }
         // v0 {1, 10} x ramp {no, yes} x safety {0.5, 0.9} minus the reference, then
         // safety 0.9 at v0 = 1 is a duplicate, paper rule, gauss, case 2,
-        // adaptive loading at v0 = 1, mass scaling.
-        assert_eq!(s.len(), 8 + 3 + 2);
+        // adaptive loading at v0 = 1 (v_fast = 1 is none) x safety {0.5, 0.9},
+        // mass scaling.
+        assert_eq!(s.len(), 8 + 3 + 2 + 1);
         assert_eq!(s[11].name, "v0-1-fast-100");
-        assert_eq!(s[12].name, "mass-4");
+        assert_eq!(s[12].name, "v0-1-fast-100-safety-0.9");
+        assert_eq!(s[13].name, "mass-4");
     }
 }
