@@ -1,15 +1,18 @@
 //! One explicit step (tets, cohesive elements through the kernel, boundary
-//! conditions, node update) on the Table 2 meshes, on one and two threads.
+//! conditions, node update) on the Table 2 meshes, on one and two threads,
+//! in f64 and in f32 (`precision = "f32"`).
 //! Throughput is in tet-steps, so criterion's time per element is the ns
 //! per tet-step of BENCHMARKS.md.
 //!
 //! Run: `cargo bench -p hfdem-benches --bench step`.
 
-use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
+use criterion::measurement::WallTime;
+use criterion::{BenchmarkGroup, BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use hfdem::explicit::Model;
 use hfdem::insertion::insert;
 use hfdem::run::{build_model, scene_mesh, time_step};
 use hfdem::scene::Scene;
+use hfdem_kernel::Real;
 
 /// The default scene's model for `case`, loaded to 30 % of the onset
 /// strain (all cohesive elements still elastic, as for most of a run).
@@ -28,30 +31,39 @@ fn model(case: u8) -> (Model, f64) {
     (model, dt)
 }
 
+/// Times steps of `model` on one and two threads; `name` says which case
+/// and precision.
+fn bench_model<T: Real>(group: &mut BenchmarkGroup<'_, WallTime>, name: &str, model: &Model<T>, dt: f64) {
+    group.throughput(Throughput::Elements(model.tets.len() as u64));
+    for threads in [1usize, 2] {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        let mut m = model.clone();
+        group.bench_function(BenchmarkId::new(name, format!("{threads}threads")), |b| {
+            pool.install(|| {
+                b.iter(|| {
+                    m.advance(dt, 1.0);
+                    m.compute_forces(false);
+                })
+            })
+        });
+    }
+}
+
 fn bench_step(c: &mut Criterion) {
     let mut group = c.benchmark_group("explicit_step");
     group.sample_size(20);
     for case in [1u8, 2] {
         let (model, dt) = model(case);
-        group.throughput(Throughput::Elements(model.tets.len() as u64));
-        for threads in [1usize, 2] {
-            let pool = rayon::ThreadPoolBuilder::new()
-                .num_threads(threads)
-                .build()
-                .unwrap();
-            let mut m = model.clone();
-            group.bench_function(
-                BenchmarkId::new(format!("case{case}"), format!("{threads}threads")),
-                |b| {
-                    pool.install(|| {
-                        b.iter(|| {
-                            m.advance(dt, 1.0);
-                            m.compute_forces(false);
-                        })
-                    })
-                },
-            );
-        }
+        bench_model(&mut group, &format!("case{case}"), &model, dt);
+        bench_model(
+            &mut group,
+            &format!("case{case}_f32"),
+            &model.cast::<f32>().unwrap(),
+            dt,
+        );
     }
     group.finish();
 }

@@ -1,13 +1,16 @@
 //! `hfdem bench`: the ns per tet-step of the explicit loop on this
-//! machine, for the Table 2 meshes, on one thread and on all of them.
+//! machine, for the Table 2 meshes, on one thread and on all of them, in
+//! each precision asked for.
 
 use std::time::Instant;
+
+use hfdem_kernel::Real;
 
 use crate::Error;
 use crate::explicit::Model;
 use crate::insertion::insert;
 use crate::run::{build_model, scene_mesh, time_step};
-use crate::scene::Scene;
+use crate::scene::{Precision, Scene};
 
 /// Options of `hfdem bench`.
 #[derive(Debug, Clone, clap::Args)]
@@ -18,6 +21,9 @@ pub struct BenchArgs {
     /// Steps per timing (after 10 % as many warm-up steps).
     #[arg(long, default_value_t = 2000)]
     pub steps: usize,
+    /// Precisions to time (see the scene's `precision`).
+    #[arg(long, value_enum, value_delimiter = ',', default_values_t = [Precision::F64])]
+    pub precision: Vec<Precision>,
 }
 
 /// One timing.
@@ -31,6 +37,8 @@ pub struct Timing {
     pub cohesive: usize,
     /// Threads used by the loop.
     pub threads: usize,
+    /// Scalar type of the element arithmetic.
+    pub precision: Precision,
     /// Wall time per tet per step (ns), cohesive elements included.
     pub ns_per_tet_step: f64,
     /// Model memory (bytes per tet, cohesive elements included).
@@ -38,7 +46,7 @@ pub struct Timing {
 }
 
 /// Times `steps` explicit steps of `model` (elastic, loaded to 30 % of the onset strain).
-pub fn time_steps(model: &mut Model, dt: f64, steps: usize) -> f64 {
+pub fn time_steps<T: Real>(model: &mut Model<T>, dt: f64, steps: usize) -> f64 {
     let strain = 0.3 * 440.0 / 335_000.0;
     for (u, x) in model.u.iter_mut().zip(&model.x0) {
         u[2] = strain * x[2];
@@ -56,12 +64,46 @@ pub fn time_steps(model: &mut Model, dt: f64, steps: usize) -> f64 {
     1e9 * t.elapsed().as_secs_f64() / (steps as f64 * model.tets.len() as f64)
 }
 
+/// What to time besides the model: its case, scalar type and step, on
+/// how many threads and for how many steps.
+#[derive(Debug, Clone, Copy)]
+struct Job {
+    precision: Precision,
+    case: u8,
+    dt: f64,
+    threads: usize,
+    steps: usize,
+}
+
+/// Times `model` (in the scalar type `job.precision` names) on a pool of
+/// `job.threads` threads.
+fn timing<T: Real>(model: &Model<T>, job: Job) -> Result<Timing, Error> {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(job.threads)
+        .build()
+        .map_err(|e| Error::InvalidValue {
+            field: "threads".into(),
+            reason: e.to_string(),
+        })?;
+    let mut m = model.clone();
+    let ns = pool.install(|| time_steps(&mut m, job.dt, job.steps));
+    Ok(Timing {
+        case: job.case,
+        tets: m.tets.len(),
+        cohesive: m.cohesive.len(),
+        threads: pool.install(|| m.threads_used()),
+        precision: job.precision,
+        ns_per_tet_step: ns,
+        bytes_per_tet: m.memory_bytes() as f64 / m.tets.len() as f64,
+    })
+}
+
 /// Runs `hfdem bench`.
 pub fn run(args: &BenchArgs) -> Result<(), Error> {
     let all = std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1);
     println!(
-        "{:>4} {:>7} {:>8} {:>7} {:>14} {:>12}",
-        "case", "tets", "cohesive", "threads", "ns/tet-step", "bytes/tet"
+        "{:>4} {:>7} {:>8} {:>7} {:>9} {:>14} {:>12}",
+        "case", "tets", "cohesive", "threads", "precision", "ns/tet-step", "bytes/tet"
     );
     for case in &args.cases {
         let mut scene = Scene::default();
@@ -76,27 +118,29 @@ pub fn run(args: &BenchArgs) -> Result<(), Error> {
             threads.push(all);
         }
         for n in threads {
-            let pool = rayon::ThreadPoolBuilder::new()
-                .num_threads(n)
-                .build()
-                .map_err(|e| Error::InvalidValue {
-                    field: "threads".into(),
-                    reason: e.to_string(),
-                })?;
-            let mut m = model.clone();
-            let ns = pool.install(|| time_steps(&mut m, dt, args.steps));
-            let t = Timing {
-                case: *case,
-                tets: m.tets.len(),
-                cohesive: m.cohesive.len(),
-                threads: pool.install(|| m.threads_used()),
-                ns_per_tet_step: ns,
-                bytes_per_tet: m.memory_bytes() as f64 / m.tets.len() as f64,
-            };
-            println!(
-                "{:>4} {:>7} {:>8} {:>7} {:>14.1} {:>12.0}",
-                t.case, t.tets, t.cohesive, t.threads, t.ns_per_tet_step, t.bytes_per_tet
-            );
+            for precision in &args.precision {
+                let job = Job {
+                    precision: *precision,
+                    case: *case,
+                    dt,
+                    threads: n,
+                    steps: args.steps,
+                };
+                let t = match precision {
+                    Precision::F64 => timing(&model, job)?,
+                    Precision::F32 => timing(&model.cast::<f32>()?, job)?,
+                };
+                println!(
+                    "{:>4} {:>7} {:>8} {:>7} {:>9} {:>14.1} {:>12.0}",
+                    t.case,
+                    t.tets,
+                    t.cohesive,
+                    t.threads,
+                    t.precision.name(),
+                    t.ns_per_tet_step,
+                    t.bytes_per_tet
+                );
+            }
         }
     }
     Ok(())

@@ -6,8 +6,15 @@
 //! rotation opens nothing. The opening at a point is the jump `u_B - u_A`
 //! expressed in that frame; the point law is the kernel's
 //! [`hfdem_kernel::CohesiveLaw`], called through its batch entry point.
+//!
+//! Element data, states and arithmetic are in the loop's scalar type `T`
+//! ([`Real`]: f64, or f32 with `precision = "f32"`); the displacements
+//! are always f64 and each jump `u_B - u_A` and mid-surface position is
+//! formed in f64 before it is rounded to `T`.
 
-use hfdem_kernel::{BlockInput, BlockOutput, CohesiveLaw, CohesiveState, Opening, Traction, integrate_block};
+use hfdem_kernel::{
+    BlockInput, BlockOutput, CohesiveLaw, CohesiveState, Opening, Real, Traction, integrate_block,
+};
 
 use crate::scene::Integration;
 use crate::solid::{cross, dot};
@@ -20,24 +27,24 @@ pub const BLOCK: usize = 16;
 
 /// Orthonormal frame of a facet: normal (A to B) and two tangents.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct Frame {
+pub struct Frame<T = f64> {
     /// Unit normal.
-    pub n: [f64; 3],
+    pub n: [T; 3],
     /// First unit tangent.
-    pub t1: [f64; 3],
+    pub t1: [T; 3],
     /// Second unit tangent, `n x t1`.
-    pub t2: [f64; 3],
+    pub t2: [T; 3],
 }
 
-impl Frame {
+impl<T: Real> Frame<T> {
     /// Frame of the triangle `x` (counter-clockwise seen from B).
     #[inline(always)]
-    pub fn of_triangle(x: &[[f64; 3]; 3]) -> Self {
+    pub fn of_triangle(x: &[[T; 3]; 3]) -> Self {
         let e1 = [x[1][0] - x[0][0], x[1][1] - x[0][1], x[1][2] - x[0][2]];
         let e2 = [x[2][0] - x[0][0], x[2][1] - x[0][1], x[2][2] - x[0][2]];
         let n = cross(e1, e2);
-        let inv_n = 1.0 / dot(n, n).sqrt();
-        let inv_t = 1.0 / dot(e1, e1).sqrt();
+        let inv_n = T::ONE / dot(n, n).sqrt();
+        let inv_t = T::ONE / dot(e1, e1).sqrt();
         let n = n.map(|v| v * inv_n);
         let t1 = e1.map(|v| v * inv_t);
         Frame {
@@ -49,7 +56,7 @@ impl Frame {
 
     /// Global jump to local opening.
     #[inline(always)]
-    pub fn local(&self, d: [f64; 3]) -> Opening<f64> {
+    pub fn local(&self, d: [T; 3]) -> Opening<T> {
         Opening {
             normal: dot(d, self.n),
             shear1: dot(d, self.t1),
@@ -59,7 +66,7 @@ impl Frame {
 
     /// Local traction to global.
     #[inline(always)]
-    pub fn global(&self, t: &Traction<f64>) -> [f64; 3] {
+    pub fn global(&self, t: &Traction<T>) -> [T; 3] {
         [0, 1, 2].map(|i| t.normal * self.n[i] + t.shear1 * self.t1[i] + t.shear2 * self.t2[i])
     }
 }
@@ -72,32 +79,33 @@ const GAUSS: [[f64; 3]; 3] = [
     [1.0 / 6.0, 1.0 / 6.0, 2.0 / 3.0],
 ];
 
-/// The cohesive elements of a model, structure of arrays.
+/// The cohesive elements of a model, structure of arrays, in the loop's
+/// scalar type `T`.
 #[derive(Debug, Clone)]
-pub struct Cohesive {
+pub struct Cohesive<T = f64> {
     /// `[a0, a1, a2, b0, b1, b2]`: `b_k` coincides with `a_k` initially.
     pub nodes: Vec<[u32; 6]>,
     /// Reference positions of the three node pairs (mm).
-    pub x0: Vec<[[f64; 3]; 3]>,
+    pub x0: Vec<[[T; 3]; 3]>,
     /// Weight of each integration point: reference area / 3 (mm^2).
-    pub weight: Vec<f64>,
+    pub weight: Vec<T>,
     /// Normal strength of each integration point (its facet's, MPa).
-    pub strength: Vec<f64>,
+    pub strength: Vec<T>,
     /// Kernel state of each integration point.
-    pub state: Vec<CohesiveState<f64>>,
+    pub state: Vec<CohesiveState<T>>,
     /// Per element: every point undamaged with its largest opening below
     /// the fast-path limit (kept up to date by [`forces`]).
     pub elastic: Vec<bool>,
     /// Per element: the square of its smallest possible onset opening,
     /// `min(delta_1^0, delta_s^0)^2` of its strength (mm^2).
-    pub limit2: Vec<f64>,
+    pub limit2: Vec<T>,
     /// Index of each element in the mesh's cohesive list.
     pub source: Vec<u32>,
     /// Rule.
     pub integration: Integration,
 }
 
-/// Energies of a set of cohesive elements (N mm).
+/// Energies of a set of cohesive elements (N mm), summed in f64.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct CohesiveEnergy {
     /// Recoverable elastic energy, penalty contact included.
@@ -113,7 +121,7 @@ pub struct CohesiveCounts {
     pub rejected: usize,
 }
 
-impl Cohesive {
+impl<T: Real> Cohesive<T> {
     /// Number of elements.
     pub fn len(&self) -> usize {
         self.nodes.len()
@@ -135,21 +143,23 @@ impl Cohesive {
     pub fn damaged(&self, e: usize) -> bool {
         self.state[POINTS * e..POINTS * (e + 1)]
             .iter()
-            .any(|s| s.damage > 0.0)
+            .any(|s| s.damage > T::ZERO)
     }
 
     /// Largest damage of element `e`.
     pub fn damage(&self, e: usize) -> f64 {
         self.state[POINTS * e..POINTS * (e + 1)]
             .iter()
-            .map(|s| s.damage)
+            .map(|s| s.damage.to_f64())
             .fold(0.0, f64::max)
     }
 }
 
 /// Internal (resisting) forces of the elements of `chunk` at
-/// displacements `u`, added to the node forces `force` in element order,
-/// updating their states; with `energy`, also their energies.
+/// displacements `u` (f64; jumps and mid-surface positions are formed in
+/// f64 and rounded to `T`), added to the node forces `force` in element
+/// order, updating their states; with `energy`, also their energies
+/// (each point's in `T`, summed in f64).
 ///
 /// Eq. (1) with the kernel's Eqs. (2)-(6) at each integration point: the
 /// internal (resisting) force of a point traction `t` is `+w t` on B and
@@ -163,16 +173,17 @@ impl Cohesive {
 /// its batch entry point, only for the other elements. On the fast path
 /// the kernel's `max_opening` is left at its last value: it is below the
 /// smallest onset, so no damage can follow from it either way.
-pub fn forces(
-    law: &CohesiveLaw<f64>,
-    chunk: CohesiveChunk<'_>,
+pub fn forces<T: Real>(
+    law: &CohesiveLaw<T>,
+    chunk: CohesiveChunk<'_, T>,
     u: &[[f64; 3]],
-    mut force: NodeForces<'_>,
+    mut force: NodeForces<'_, T>,
     energy: bool,
 ) -> (CohesiveEnergy, CohesiveCounts) {
     let p = law.params();
     let (k1, k2) = (p.normal_stiffness, p.shear_stiffness);
     let isotropic = k1 == k2;
+    let gauss = GAUSS.map(|r| r.map(T::from_f64));
     let mut out = CohesiveEnergy::default();
     let mut counts = CohesiveCounts::default();
     let n = chunk.nodes.len();
@@ -180,7 +191,7 @@ pub fn forces(
     // Scratch for the elements that need the kernel.
     let mut slow = [0usize; BLOCK];
     let mut frames = [Frame::default(); BLOCK];
-    let mut strength = [0.0; BLOCK * POINTS];
+    let mut strength = [T::ZERO; BLOCK * POINTS];
     let mut opening = [Opening::default(); BLOCK * POINTS];
     let mut old = [CohesiveState::default(); BLOCK * POINTS];
     let mut new = [CohesiveState::default(); BLOCK * POINTS];
@@ -192,11 +203,14 @@ pub fn forces(
             let nodes = &chunk.nodes[e];
             let ua = [0, 1, 2].map(|j| u[nodes[j] as usize]);
             let ub = [3, 4, 5].map(|j| u[nodes[j] as usize]);
-            let jump = [0, 1, 2].map(|j| [0, 1, 2].map(|i| ub[j][i] - ua[j][i]));
+            let jump = [0, 1, 2].map(|j| [0, 1, 2].map(|i| T::from_f64(ub[j][i] - ua[j][i])));
+            // Reference position plus mean displacement of pair j, in f64.
+            let mid =
+                |j: usize, i: usize| T::from_f64(chunk.x0[e][j][i].to_f64() + 0.5 * (ua[j][i] + ub[j][i]));
             let d = match chunk.integration {
                 Integration::Nodal => jump,
                 Integration::Gauss => [0, 1, 2].map(|g| {
-                    let w = GAUSS[g];
+                    let w = gauss[g];
                     [0, 1, 2].map(|i| w[0] * jump[0][i] + w[1] * jump[1][i] + w[2] * jump[2][i])
                 }),
             };
@@ -206,11 +220,9 @@ pub fn forces(
             let w = chunk.weight[e];
             if linear {
                 let normal = if isotropic {
-                    [0.0; 3]
+                    [T::ZERO; 3]
                 } else {
-                    let x0 = &chunk.x0[e];
-                    let mid = [0, 1, 2].map(|j| [0, 1, 2].map(|i| x0[j][i] + 0.5 * (ua[j][i] + ub[j][i])));
-                    Frame::of_triangle(&mid).n
+                    Frame::of_triangle(&[0, 1, 2].map(|j| [0, 1, 2].map(|i| mid(j, i)))).n
                 };
                 let t = if isotropic {
                     d.map(|dg| dg.map(|x| k1 * x))
@@ -220,19 +232,17 @@ pub fn forces(
                         [0, 1, 2].map(|i| k2 * dg[i] + (k1 - k2) * dn * normal[i])
                     })
                 };
-                force.add(nodes, &spread(chunk.integration, w, &t));
+                force.add(nodes, &spread(chunk.integration, &gauss, w, &t));
                 if energy {
                     for g in 0..POINTS {
                         let dn = dot(d[g], normal);
-                        out.elastic += w * 0.5 * (k2 * d2[g] + (k1 - k2) * dn * dn);
-                        out.dissipated += w * chunk.state[POINTS * e + g].dissipated;
+                        out.elastic += (w * T::HALF * (k2 * d2[g] + (k1 - k2) * dn * dn)).to_f64();
+                        out.dissipated += (w * chunk.state[POINTS * e + g].dissipated).to_f64();
                     }
                 }
                 continue;
             }
-            let x0 = &chunk.x0[e];
-            let mid = [0, 1, 2].map(|j| [0, 1, 2].map(|i| x0[j][i] + 0.5 * (ua[j][i] + ub[j][i])));
-            let frame = Frame::of_triangle(&mid);
+            let frame = Frame::of_triangle(&[0, 1, 2].map(|j| [0, 1, 2].map(|i| mid(j, i))));
             for (g, dg) in d.iter().enumerate() {
                 let q = POINTS * n_slow + g;
                 opening[q] = frame.local(*dg);
@@ -262,15 +272,16 @@ pub fn forces(
                 let w = chunk.weight[e];
                 let frame = &frames[k];
                 let t = [0, 1, 2].map(|g| frame.global(&traction[POINTS * k + g]));
-                force.add(&chunk.nodes[e], &spread(chunk.integration, w, &t));
+                force.add(&chunk.nodes[e], &spread(chunk.integration, &gauss, w, &t));
                 let mut elastic = true;
                 for g in 0..POINTS {
                     let st = new[POINTS * k + g];
                     chunk.state[POINTS * e + g] = st;
-                    elastic &= st.damage <= 0.0 && st.max_opening * st.max_opening < chunk.limit2[e];
+                    elastic &= st.damage <= T::ZERO && st.max_opening * st.max_opening < chunk.limit2[e];
                     if energy {
-                        out.elastic += w * law.recoverable_energy(st.damage, &opening[POINTS * k + g]);
-                        out.dissipated += w * st.dissipated;
+                        out.elastic +=
+                            (w * law.recoverable_energy(st.damage, &opening[POINTS * k + g])).to_f64();
+                        out.dissipated += (w * st.dissipated).to_f64();
                     }
                 }
                 chunk.elastic[e] = elastic;
@@ -282,15 +293,16 @@ pub fn forces(
 }
 
 /// Point tractions `t` (global) to the six node forces: nodal rule, pair
-/// `k` takes point `k`; Gauss rule, pair `k` takes `sum_g N_k(g) t_g`.
+/// `k` takes point `k`; Gauss rule, pair `k` takes `sum_g N_k(g) t_g`
+/// (`gauss`: [`GAUSS`] in `T`).
 #[inline(always)]
-fn spread(integration: Integration, w: f64, t: &[[f64; 3]; 3]) -> [[f64; 3]; 6] {
-    let mut f = [[0.0; 3]; 6];
+fn spread<T: Real>(integration: Integration, gauss: &[[T; 3]; 3], w: T, t: &[[T; 3]; 3]) -> [[T; 3]; 6] {
+    let mut f = [[T::ZERO; 3]; 6];
     for j in 0..3 {
         let tj = match integration {
             Integration::Nodal => t[j],
             Integration::Gauss => {
-                [0, 1, 2].map(|i| GAUSS[0][j] * t[0][i] + GAUSS[1][j] * t[1][i] + GAUSS[2][j] * t[2][i])
+                [0, 1, 2].map(|i| gauss[0][j] * t[0][i] + gauss[1][j] * t[1][i] + gauss[2][j] * t[2][i])
             }
         };
         f[j] = tj.map(|v| -w * v);
@@ -302,17 +314,17 @@ fn spread(integration: Integration, w: f64, t: &[[f64; 3]; 3]) -> [[f64; 3]; 6] 
 /// Node forces being assembled: a slice of the model's force array that
 /// starts at node `offset` (the nodes a parallel part owns, or all).
 #[derive(Debug)]
-pub struct NodeForces<'a> {
+pub struct NodeForces<'a, T = f64> {
     /// Forces of nodes `offset..offset + f.len()` (N).
-    pub f: &'a mut [[f64; 3]],
+    pub f: &'a mut [[T; 3]],
     /// First node of `f`.
     pub offset: u32,
 }
 
-impl NodeForces<'_> {
+impl<T: Real> NodeForces<'_, T> {
     /// Adds `values[k]` to node `nodes[k]`, in order.
     #[inline(always)]
-    pub fn add<const N: usize>(&mut self, nodes: &[u32; N], values: &[[f64; 3]; N]) {
+    pub fn add<const N: usize>(&mut self, nodes: &[u32; N], values: &[[T; 3]; N]) {
         for (v, x) in nodes.iter().zip(values) {
             let f = &mut self.f[(v - self.offset) as usize];
             f[0] += x[0];
@@ -325,21 +337,21 @@ impl NodeForces<'_> {
 /// A contiguous range of cohesive elements, borrowed for one force
 /// evaluation (the unit of parallel work).
 #[derive(Debug)]
-pub struct CohesiveChunk<'a> {
+pub struct CohesiveChunk<'a, T = f64> {
     /// Node ids.
     pub nodes: &'a [[u32; 6]],
     /// Reference positions.
-    pub x0: &'a [[[f64; 3]; 3]],
+    pub x0: &'a [[[T; 3]; 3]],
     /// Point weights.
-    pub weight: &'a [f64],
+    pub weight: &'a [T],
     /// Point strengths (3 per element).
-    pub strength: &'a [f64],
+    pub strength: &'a [T],
     /// Point states (3 per element).
-    pub state: &'a mut [CohesiveState<f64>],
+    pub state: &'a mut [CohesiveState<T>],
     /// Elastic flags (see [`Cohesive::elastic`]).
     pub elastic: &'a mut [bool],
     /// Fast-path limits (see [`Cohesive::limit2`]).
-    pub limit2: &'a [f64],
+    pub limit2: &'a [T],
     /// Rule.
     pub integration: Integration,
 }

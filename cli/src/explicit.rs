@@ -10,8 +10,16 @@
 //! force is therefore summed in the same order on any number of threads,
 //! and the result is bitwise the same. Sums over the model (reactions,
 //! energies) are taken per part and then in part order.
+//!
+//! The model is generic over the scalar type `T` of its elements
+//! ([`Model<f32>`] for `precision = "f32"`, see
+//! [`crate::scene::Precision`]): tet geometry, cohesive data and states,
+//! the point law and the node forces are in `T`; the node displacements
+//! and velocities, the masses, and every sum over the model are f64. The
+//! model is built, and its time step estimated, in f64; [`Model::cast`]
+//! then rounds it to `T`.
 
-use hfdem_kernel::{CohesiveLaw, CohesiveState};
+use hfdem_kernel::{CohesiveLaw, CohesiveState, MIN_STRENGTH_FRACTION, Real};
 use rayon::prelude::*;
 
 use crate::Error;
@@ -58,9 +66,10 @@ pub mod bc {
 }
 
 /// The mechanical model: nodes, tets, cohesive elements and their
-/// connectivity, laid out for the explicit loop.
+/// connectivity, laid out for the explicit loop, with element data and
+/// node forces in `T` (see the module documentation for what is f64).
 #[derive(Debug, Clone)]
-pub struct Model {
+pub struct Model<T = f64> {
     /// Reference node positions (mm).
     pub x0: Vec<[f64; 3]>,
     /// Lumped nodal mass (tonne).
@@ -69,22 +78,24 @@ pub struct Model {
     pub inv_mass: Vec<f64>,
     /// Boundary-condition flags ([`bc`]).
     pub bc: Vec<u8>,
-    /// Displacement (mm).
+    /// Displacement (mm), f64 whatever `T`: the increments `dt v` of a
+    /// step are far below the f32 resolution of `u` (see
+    /// [`crate::scene::Precision`]).
     pub u: Vec<[f64; 3]>,
     /// Velocity at the last half step (mm/s).
     pub v: Vec<[f64; 3]>,
     /// Tet corners.
     pub tets: Vec<[u32; 4]>,
     /// Tet geometry.
-    pub geo: Vec<TetGeometry>,
+    pub geo: Vec<TetGeometry<T>>,
     /// Bulk material.
     pub elastic: Elastic,
     /// Cohesive elements.
-    pub cohesive: Cohesive,
+    pub cohesive: Cohesive<T>,
     /// The point law.
-    pub law: CohesiveLaw<f64>,
+    pub law: CohesiveLaw<T>,
     /// Internal (resisting) node forces of the last evaluation (N).
-    pub force: Vec<[f64; 3]>,
+    pub force: Vec<[T; 3]>,
     /// Parallel parts.
     pub parts: Vec<Part>,
     /// Tets that use nodes of another part (assembled after the parts).
@@ -132,7 +143,7 @@ pub struct ModelSpec<'a> {
     pub integration: Integration,
 }
 
-impl Model {
+impl Model<f64> {
     /// Builds the model of `mesh`: geometry, lumped masses, boundary
     /// conditions of Section 3.1 (bottom u_z = 0; the bottom node nearest
     /// the origin pinned in x and y and the one nearest (Lx, 0, 0) in y,
@@ -313,6 +324,87 @@ impl Model {
         })
     }
 
+    /// The same model with its element data, states, law and forces
+    /// rounded to `U` (nodes, masses, displacements and velocities stay
+    /// f64). A facet strength that rounding pushes just outside the range
+    /// `U`'s law admits is clamped to it (the f64 strengths are already
+    /// capped to the f64 law's limit); the fast-path limits and elastic
+    /// flags are recomputed in `U`. Fails if the law is not valid in `U`.
+    pub fn cast<U: Real>(&self) -> Result<Model<U>, Error> {
+        let law = CohesiveLaw::new(self.law.params().cast::<U>(), self.law.softening())?;
+        let limit = law.strength_limit();
+        let floor = limit * U::from_f64(MIN_STRENGTH_FRACTION);
+        let c = &self.cohesive;
+        let strength: Vec<U> = c
+            .strength
+            .iter()
+            .map(|s| {
+                let s = U::from_f64(*s);
+                if law.admits(s) { s } else { s.max(floor).min(limit) }
+            })
+            .collect();
+        let limit2: Vec<U> = strength
+            .chunks(POINTS)
+            .map(|s| {
+                let (d1, ds) = law.pure_onsets(s[0]);
+                let d = d1.min(ds);
+                d * d
+            })
+            .collect();
+        let to = |x: f64| U::from_f64(x);
+        let state: Vec<CohesiveState<U>> = c
+            .state
+            .iter()
+            .map(|s| CohesiveState {
+                max_opening: to(s.max_opening),
+                damage: to(s.damage),
+                dissipated: to(s.dissipated),
+            })
+            .collect();
+        let elastic = state
+            .chunks(POINTS)
+            .zip(&limit2)
+            .map(|(points, l2)| {
+                points
+                    .iter()
+                    .all(|s| s.damage <= U::ZERO && s.max_opening * s.max_opening < *l2)
+            })
+            .collect();
+        let cohesive = Cohesive {
+            nodes: c.nodes.clone(),
+            x0: c.x0.iter().map(|x| x.map(|p| p.map(to))).collect(),
+            weight: c.weight.iter().map(|w| to(*w)).collect(),
+            strength,
+            state,
+            elastic,
+            limit2,
+            source: c.source.clone(),
+            integration: c.integration,
+        };
+        Ok(Model {
+            x0: self.x0.clone(),
+            mass: self.mass.clone(),
+            inv_mass: self.inv_mass.clone(),
+            bc: self.bc.clone(),
+            u: self.u.clone(),
+            v: self.v.clone(),
+            tets: self.tets.clone(),
+            geo: self.geo.iter().map(|g| g.cast()).collect(),
+            elastic: self.elastic,
+            cohesive,
+            law,
+            force: self.force.iter().map(|f| f.map(to)).collect(),
+            parts: self.parts.clone(),
+            cross_tets: self.cross_tets.clone(),
+            cross_cohesive: self.cross_cohesive,
+            top: self.top.clone(),
+            bottom: self.bottom.clone(),
+            size: self.size,
+        })
+    }
+}
+
+impl<T: Real> Model<T> {
     /// Threads the loop actually uses: the pool's, or 1 below
     /// [`PARALLEL_PARTS`] parts.
     pub fn threads_used(&self) -> usize {
@@ -363,6 +455,7 @@ impl Model {
     /// kernel rejected.
     pub fn compute_forces(&mut self, energy: bool) -> (Energy, usize) {
         let (lambda, mu) = self.elastic.lame();
+        let (lambda, mu) = (T::from_f64(lambda), T::from_f64(mu));
         let u = &self.u;
         let tets = &self.tets;
         let geo = &self.geo;
@@ -378,8 +471,8 @@ impl Model {
             integration,
         };
         // Disjoint slices per part: node forces and cohesive states.
-        let mut force_rest: &mut [[f64; 3]] = &mut self.force;
-        let mut state_rest: &mut [CohesiveState<f64>] = &mut c.state;
+        let mut force_rest: &mut [[T; 3]] = &mut self.force;
+        let mut state_rest: &mut [CohesiveState<T>] = &mut c.state;
         let mut elastic_rest: &mut [bool] = &mut c.elastic;
         let mut work = Vec::with_capacity(self.parts.len());
         for part in &self.parts {
@@ -392,14 +485,15 @@ impl Model {
             work.push((part, f, (st, el)));
         }
         let cross = self.cross_tets.as_slice();
-        let tet_force = |t: usize, forces: &mut NodeForces<'_>| {
+        let tet_force = |t: usize, forces: &mut NodeForces<'_, T>| {
             let tet = &tets[t];
-            let (f, e) = solid::internal_force(&geo[t], lambda, mu, &tet.map(|v| u[v as usize]));
+            let corners = tet.map(|v| u[v as usize].map(T::from_f64));
+            let (f, e) = solid::internal_force(&geo[t], lambda, mu, &corners);
             forces.add(tet, &f);
-            e
+            e.to_f64()
         };
-        let assemble = |(part, f, st): PartWork<'_>| {
-            f.fill([0.0; 3]);
+        let assemble = |(part, f, st): PartWork<'_, T>| {
+            f.fill([T::ZERO; 3]);
             let mut forces = NodeForces {
                 f,
                 offset: part.nodes.start as u32,
@@ -472,7 +566,7 @@ impl Model {
                 let w = if prescribed {
                     v[d]
                 } else {
-                    v[d] - 0.5 * dt * f[d] * self.inv_mass[i]
+                    v[d] - 0.5 * dt * f[d].to_f64() * self.inv_mass[i]
                 };
                 k += w * w;
             }
@@ -488,16 +582,17 @@ impl Model {
 
     /// Sum of the internal z-forces over `nodes` (N), in list order.
     pub fn force_z(&self, nodes: &[u32]) -> f64 {
-        nodes.iter().map(|i| self.force[*i as usize][2]).sum()
+        nodes.iter().map(|i| self.force[*i as usize][2].to_f64()).sum()
     }
 
     /// Central-difference update of every node with the assembled
     /// forces: `v += dt (-f/m)`, `u += dt v`; fixed components stay at
-    /// zero and the top face moves with `v_top`.
+    /// zero and the top face moves with `v_top`. In f64 whatever `T`.
     pub fn advance(&mut self, dt: f64, v_top: f64) {
         let force = &self.force;
-        let update = |(((u, v), (inv_m, flags)), f): NodeChunk<'_>| {
+        let update = |(((u, v), (inv_m, flags)), f): NodeChunk<'_, T>| {
             for ((((u, v), im), flag), f) in u.iter_mut().zip(v).zip(inv_m).zip(flags).zip(f) {
+                let f = f.map(T::to_f64);
                 if *flag == 0 {
                     for d in 0..3 {
                         v[d] -= dt * f[d] * im;
@@ -533,7 +628,9 @@ impl Model {
                 .for_each(update);
         }
     }
+}
 
+impl Model<f64> {
     /// Largest eigenvalue of `M^-1 K` (1/s^2) by power iteration, with the
     /// undamaged cohesive penalty in its reference frame and the tets;
     /// boundary conditions ignored (which can only raise it). Returns the
@@ -675,36 +772,36 @@ impl Model {
 
 /// One part's share of a force evaluation: its nodes' forces and its
 /// cohesive elements' states and elastic flags.
-type PartWork<'a> = (
+type PartWork<'a, T> = (
     &'a Part,
-    &'a mut [[f64; 3]],
-    (&'a mut [CohesiveState<f64>], &'a mut [bool]),
+    &'a mut [[T; 3]],
+    (&'a mut [CohesiveState<T>], &'a mut [bool]),
 );
 
 /// A chunk of the node arrays for the node update: (u, v), (1/m, flags), f.
-type NodeChunk<'a> = (
+type NodeChunk<'a, T> = (
     ((&'a mut [[f64; 3]], &'a mut [[f64; 3]]), (&'a [f64], &'a [u8])),
-    &'a [[f64; 3]],
+    &'a [[T; 3]],
 );
 
 /// The read-only cohesive arrays of a model, to cut into work units.
 #[derive(Debug, Clone, Copy)]
-struct CohesiveArrays<'a> {
+struct CohesiveArrays<'a, T> {
     nodes: &'a [[u32; 6]],
-    x0: &'a [[[f64; 3]; 3]],
-    weight: &'a [f64],
-    strength: &'a [f64],
-    limit2: &'a [f64],
+    x0: &'a [[[T; 3]; 3]],
+    weight: &'a [T],
+    strength: &'a [T],
+    limit2: &'a [T],
     integration: Integration,
 }
 
-impl<'a> CohesiveArrays<'a> {
+impl<'a, T: Real> CohesiveArrays<'a, T> {
     /// The elements `r` with their states and flags, as a work unit.
     fn chunk(
         &self,
         r: std::ops::Range<usize>,
-        (state, elastic): (&'a mut [CohesiveState<f64>], &'a mut [bool]),
-    ) -> CohesiveChunk<'a> {
+        (state, elastic): (&'a mut [CohesiveState<T>], &'a mut [bool]),
+    ) -> CohesiveChunk<'a, T> {
         CohesiveChunk {
             nodes: &self.nodes[r.clone()],
             x0: &self.x0[r.clone()],

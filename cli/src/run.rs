@@ -4,7 +4,7 @@
 use std::path::Path;
 use std::time::Instant;
 
-use hfdem_kernel::{CohesiveLaw, Weibull};
+use hfdem_kernel::{CohesiveLaw, Real, Weibull};
 use serde::Serialize;
 
 use crate::Error;
@@ -14,7 +14,7 @@ use crate::gmsh::read_msh;
 use crate::insertion::{CohesiveMesh, insert};
 use crate::mesh::{BoxMethod, BoxSpec, TetMesh, box_mesh, paper_case};
 use crate::output::{self, Curve, EnergyRow, PlotSpec, Row};
-use crate::scene::{Scene, StepRule};
+use crate::scene::{Precision, Scene, StepRule};
 use crate::strength::assign_strengths;
 use crate::vtu::{Encoding, Field, Vtu};
 
@@ -109,12 +109,15 @@ pub struct Summary {
     pub rejected_points: usize,
     /// Wall time of the explicit loop (s).
     pub loop_seconds: f64,
-    /// Wall time of mesh, insertion, strengths and time step (s).
+    /// Wall time of mesh, insertion, strengths, time step and (in f32)
+    /// the conversion of the model (s).
     pub setup_seconds: f64,
     /// Loop wall time per tet per step (ns), cohesive elements included.
     pub ns_per_tet_step: f64,
     /// Worker threads.
     pub threads: usize,
+    /// Scalar type of the element arithmetic (see [`Precision`]).
+    pub precision: Precision,
     /// Memory of the model's arrays (bytes).
     pub memory_bytes: usize,
 }
@@ -259,7 +262,7 @@ pub fn time_step(scene: &Scene, model: &Model) -> TimeStep {
 }
 
 /// Tet-wise largest damage of its cohesive faces.
-fn tet_damage(model: &Model, cmesh: &CohesiveMesh) -> Vec<f64> {
+fn tet_damage<T: Real>(model: &Model<T>, cmesh: &CohesiveMesh) -> Vec<f64> {
     let mut d = vec![0.0f64; model.tets.len()];
     for (e, source) in model.cohesive.source.iter().enumerate() {
         let de = model.cohesive.damage(e);
@@ -271,7 +274,7 @@ fn tet_damage(model: &Model, cmesh: &CohesiveMesh) -> Vec<f64> {
 }
 
 /// Fragment label of every tet and the fragment count.
-fn fragment_labels(model: &Model, cmesh: &CohesiveMesh) -> (Vec<u32>, usize) {
+fn fragment_labels<T: Real>(model: &Model<T>, cmesh: &CohesiveMesh) -> (Vec<u32>, usize) {
     let c = &model.cohesive;
     let links = (0..c.len())
         .filter(|e| !c.failed(*e))
@@ -280,7 +283,12 @@ fn fragment_labels(model: &Model, cmesh: &CohesiveMesh) -> (Vec<u32>, usize) {
 }
 
 /// Writes one VTU snapshot; returns its file name.
-fn snapshot(dir: &Path, index: usize, model: &Model, cmesh: &CohesiveMesh) -> Result<String, Error> {
+fn snapshot<T: Real>(
+    dir: &Path,
+    index: usize,
+    model: &Model<T>,
+    cmesh: &CohesiveMesh,
+) -> Result<String, Error> {
     let name = format!("snapshot_{index:04}.vtu");
     let u3: Vec<f64> = model.u.iter().map(|u| u[2]).collect();
     let damage = tet_damage(model, cmesh);
@@ -297,19 +305,63 @@ fn snapshot(dir: &Path, index: usize, model: &Model, cmesh: &CohesiveMesh) -> Re
     Ok(name)
 }
 
+/// What the set-up of a run hands to the loop besides the model.
+#[derive(Debug)]
+struct Setup {
+    /// When the set-up started.
+    started: Instant,
+    /// The cohesive mesh.
+    cmesh: CohesiveMesh,
+    /// Smallest and largest sampled facet strength (MPa).
+    strength_range: [f64; 2],
+    /// Facet strengths capped to the law's limit.
+    capped: usize,
+    /// The time step (estimated on the f64 model).
+    time_step: TimeStep,
+}
+
 /// Runs a scene to the end, writing its outputs to `scene.output.dir`
-/// (unless `write` is false).
+/// (unless `write` is false). The model is built and its time step
+/// chosen in f64, then the loop runs in `scene.precision`.
 pub fn run(scene: &Scene, progress: &mut dyn Progress, write: bool) -> Result<RunResult, Error> {
     scene.validate()?;
-    let setup = Instant::now();
+    let started = Instant::now();
     let mesh = scene_mesh(scene)?;
     let cmesh = insert(&mesh, &scene.cohesive.region)?;
-    let (mut model, strength_range, capped) = build_model(scene, &cmesh)?;
-    let ts = time_step(scene, &model);
+    let (model, strength_range, capped) = build_model(scene, &cmesh)?;
+    let setup = Setup {
+        started,
+        time_step: time_step(scene, &model),
+        cmesh,
+        strength_range,
+        capped,
+    };
+    match scene.precision {
+        Precision::F64 => simulate(scene, model, setup, progress, write),
+        Precision::F32 => simulate(scene, model.cast::<f32>()?, setup, progress, write),
+    }
+}
+
+/// The explicit loop of [`run`] on a model in scalar type `T`, and its
+/// outputs.
+fn simulate<T: Real>(
+    scene: &Scene,
+    mut model: Model<T>,
+    setup: Setup,
+    progress: &mut dyn Progress,
+    write: bool,
+) -> Result<RunResult, Error> {
+    let Setup {
+        started,
+        cmesh,
+        strength_range,
+        capped,
+        time_step: ts,
+    } = setup;
     let dt = ts.dt;
     let [lx, ly, lz] = model.size;
     let area = lx * ly;
-    let setup_seconds = setup.elapsed().as_secs_f64();
+    let setup_seconds = started.elapsed().as_secs_f64();
     let dir = scene.output.dir.clone();
     let onset_strain = scene.cohesive.normal_strength / scene.material.youngs_modulus;
     let row_strain = onset_strain / scene.output.rows_per_onset_strain as f64;
@@ -499,7 +551,7 @@ pub fn run(scene: &Scene, progress: &mut dyn Progress, write: bool) -> Result<Ru
         snapshots.push((t, snapshot(&dir, snapshots.len(), &model, &cmesh)?));
     }
     let (labels, count) = fragment_labels(&model, &cmesh);
-    let volumes = fragments::volumes(&labels, count, model.geo.iter().map(|g| g.volume));
+    let volumes = fragments::volumes(&labels, count, model.geo.iter().map(|g| g.volume.to_f64()));
     let cos30 = 30f64.to_radians().cos();
     let failed_z = (0..model.cohesive.len())
         .filter(|e| model.cohesive.failed(*e))
@@ -552,10 +604,10 @@ pub fn run(scene: &Scene, progress: &mut dyn Progress, write: bool) -> Result<Ru
         fragments: count,
         fragment_volume_total: volumes.iter().sum(),
         fragment_volumes: volumes.iter().take(20).copied().collect(),
-        volume: model.geo.iter().map(|g| g.volume).sum(),
+        volume: model.geo.iter().map(|g| g.volume.to_f64()).sum(),
         strength_range,
         capped_strengths: capped,
-        strength_limit: model.law.strength_limit(),
+        strength_limit: model.law.strength_limit().to_f64(),
         energy,
         external_work: work,
         max_balance_error: max_error,
@@ -564,6 +616,7 @@ pub fn run(scene: &Scene, progress: &mut dyn Progress, write: bool) -> Result<Ru
         setup_seconds,
         ns_per_tet_step: 1e9 * loop_seconds / (step.max(1) as f64 * model.tets.len().max(1) as f64),
         threads: model.threads_used(),
+        precision: scene.precision,
         memory_bytes: model.memory_bytes(),
     };
     if write {
@@ -573,7 +626,7 @@ pub fn run(scene: &Scene, progress: &mut dyn Progress, write: bool) -> Result<Ru
 }
 
 /// Damaged and failed cohesive elements.
-fn count_damage(model: &Model) -> (usize, usize) {
+fn count_damage<T: Real>(model: &Model<T>) -> (usize, usize) {
     let c = &model.cohesive;
     let mut damaged = 0;
     let mut failed = 0;

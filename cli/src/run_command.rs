@@ -8,7 +8,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 
 use crate::Error;
 use crate::run::{Progress, Quiet, Summary, run};
-use crate::scene::Scene;
+use crate::scene::{Precision, Scene};
 
 /// Options of `hfdem run`; flags override the scene's fields.
 #[derive(Debug, Clone, Default, clap::Args)]
@@ -37,6 +37,9 @@ pub struct RunArgs {
     /// Worker threads (0: all cores).
     #[arg(long)]
     pub threads: Option<usize>,
+    /// Scalar type of the explicit loop's element arithmetic.
+    #[arg(long, value_enum)]
+    pub precision: Option<Precision>,
     /// Print the built-in default scene as TOML and exit.
     #[arg(long)]
     pub print_scene: bool,
@@ -73,6 +76,9 @@ pub fn scene(args: &RunArgs) -> Result<Scene, Error> {
     if let Some(t) = args.threads {
         s.threads = t;
     }
+    if let Some(p) = args.precision {
+        s.precision = p;
+    }
     s.validate()?;
     Ok(s)
 }
@@ -98,7 +104,7 @@ impl Progress for Bar {
 /// One-paragraph text summary.
 pub fn summary_text(s: &Summary) -> String {
     format!(
-        "{} tets, {} cohesive elements; dt = {:.3e} s (critical {:.3e} s, Eq. 9 {:.3e} s{}), {} steps, {:.1} s ({:.1} ns per tet-step, {} threads)\n\
+        "{} tets, {} cohesive elements; dt = {:.3e} s (critical {:.3e} s, Eq. 9 {:.3e} s{}), {} steps, {:.1} s ({:.1} ns per tet-step, {} threads, {})\n\
          strength {:.2} MPa at strain {:.4e}; modulus {} (fit 10-50 % of peak)\n\
          damaged {} / failed {} facets ({} failed within 30 deg of z); crack at z = {:.3} mm (band {:.3} mm, projected area {:.2} x Lx Ly); {} fragments; capped strengths {}\n\
          energy: work {:.4e}, tets {:.4e}, cohesive {:.4e}, kinetic {:.4e}, dissipated {:.4e} N mm; max balance error {:.3} %",
@@ -116,6 +122,7 @@ pub fn summary_text(s: &Summary) -> String {
         s.loop_seconds,
         s.ns_per_tet_step,
         s.threads,
+        s.precision.name(),
         s.strength,
         s.strain_at_peak,
         s.modulus

@@ -24,6 +24,9 @@ pub struct Scene {
     pub seed: u64,
     /// Worker threads (0: all cores). Results do not depend on it.
     pub threads: usize,
+    /// Scalar type of the explicit loop's element arithmetic: `"f64"`
+    /// (default) or `"f32"`.
+    pub precision: Precision,
     /// Specimen size.
     pub specimen: Specimen,
     /// Mesh source.
@@ -40,6 +43,47 @@ pub struct Scene {
     pub time: TimeScene,
     /// Outputs.
     pub output: OutputScene,
+}
+
+/// Scalar type of the explicit loop (`precision = "f64"` or `"f32"`).
+///
+/// With `F32`, everything the loop stores per element and per point is
+/// f32, and so is the element arithmetic: tet gradients and volumes,
+/// strains, stresses and tet node forces; cohesive reference positions,
+/// weights, strengths, fast-path limits and kernel states (damage,
+/// largest opening, dissipation); jumps, frames, openings, the point law
+/// itself (`CohesiveLaw<f32>`) and tractions; the node force array.
+///
+/// Always f64: the node displacements and velocities (the accumulators
+/// of the central-difference update: a step's increment `dt v`, about
+/// 1e-9 mm on the default scene, is a few f32 units in the last place of
+/// a top-face displacement of a few 1e-3 mm, and rounds the same way
+/// every step: stored in f32, the default run's top-face strain drifted
+/// by 1.1 % and its energy balance error grew from 0.08 % to 2.4 %), each
+/// cohesive jump `u_B - u_A` and mid-surface position
+/// (formed in f64, then rounded), masses, reference node positions, the
+/// set-up (mesh, geometry, masses, strengths, time step, all built in
+/// f64 and rounded once), and every sum over the model: top and bottom
+/// reactions, strain, external work, energies (each element's energy is
+/// computed in f32 and summed in f64).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, clap::ValueEnum)]
+#[serde(rename_all = "lowercase")]
+pub enum Precision {
+    /// Double precision throughout (default).
+    #[default]
+    F64,
+    /// Single-precision elements and forces, f64 node state and sums.
+    F32,
+}
+
+impl Precision {
+    /// The scene-file spelling: `"f64"` or `"f32"`.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Precision::F64 => "f64",
+            Precision::F32 => "f32",
+        }
+    }
 }
 
 /// Specimen size (mm): 1.5 x 0.5 x 2.5 in the paper, load along z.
@@ -345,6 +389,7 @@ impl Default for Scene {
         Scene {
             seed: 1,
             threads: 0,
+            precision: Precision::F64,
             specimen: Specimen::default(),
             mesh: MeshScene::default(),
             material: Material::default(),
@@ -486,6 +531,18 @@ mod tests {
         s.validate().unwrap();
         let text = toml::to_string(&s).unwrap();
         assert_eq!(Scene::from_toml(&text, Path::new("x.toml")).unwrap(), s);
+    }
+
+    #[test]
+    fn precision_round_trips_works() {
+        let s = Scene::from_toml("precision = \"f32\"\n", Path::new("p.toml")).unwrap();
+        assert_eq!(s.precision, Precision::F32);
+        let text = toml::to_string(&s).unwrap();
+        assert!(text.contains("precision = \"f32\""), "{text}");
+        assert_eq!(Scene::from_toml(&text, Path::new("p.toml")).unwrap(), s);
+        assert_eq!(Scene::default().precision, Precision::F64);
+        let e = Scene::from_toml("precision = \"f16\"\n", Path::new("p.toml")).unwrap_err();
+        assert!(e.to_string().contains("p.toml:1"), "{e}");
     }
 
     #[test]

@@ -2,7 +2,11 @@
 //! mass: the finite-element half of HFDEM.
 //!
 //! Each tet stores its shape-function gradients and volume, computed once
-//! from the reference configuration, so the explicit loop only multiplies.
+//! from the reference configuration (in f64), so the explicit loop only
+//! multiplies. The loop's arithmetic is generic over the scalar
+//! [`Real`] (f64, or f32 with `precision = "f32"`).
+
+use hfdem_kernel::Real;
 
 use crate::Error;
 
@@ -40,16 +44,26 @@ impl Elastic {
 }
 
 /// Precomputed geometry of one tet: `grad[a]` = gradient of shape function
-/// `a` (1/mm) and the volume (mm^3).
+/// `a` (1/mm) and the volume (mm^3), in the scalar type `T` of the loop.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct TetGeometry {
+pub struct TetGeometry<T = f64> {
     /// Shape-function gradients.
-    pub grad: [[f64; 3]; 4],
+    pub grad: [[T; 3]; 4],
     /// Volume.
-    pub volume: f64,
+    pub volume: T,
 }
 
-impl TetGeometry {
+impl<T: Real> TetGeometry<T> {
+    /// The same geometry in another scalar type (rounding to nearest).
+    pub fn cast<U: Real>(&self) -> TetGeometry<U> {
+        TetGeometry {
+            grad: self.grad.map(|g| g.map(|v| U::from_f64(v.to_f64()))),
+            volume: U::from_f64(self.volume.to_f64()),
+        }
+    }
+}
+
+impl TetGeometry<f64> {
     /// Gradients and volume of the tet with corners `x` (positively
     /// oriented). Fails on a flat or inverted tet, naming it.
     pub fn new(index: usize, x: [[f64; 3]; 4]) -> Result<Self, Error> {
@@ -89,7 +103,7 @@ impl TetGeometry {
 
 /// Cross product.
 #[inline(always)]
-pub fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+pub fn cross<T: Real>(a: [T; 3], b: [T; 3]) -> [T; 3] {
     [
         a[1] * b[2] - a[2] * b[1],
         a[2] * b[0] - a[0] * b[2],
@@ -99,7 +113,7 @@ pub fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
 
 /// Dot product.
 #[inline(always)]
-pub fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+pub fn dot<T: Real>(a: [T; 3], b: [T; 3]) -> T {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
@@ -107,7 +121,7 @@ pub fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
 /// shears halved, i.e. tensor components) of a tet from its corner
 /// displacements.
 #[inline(always)]
-pub fn strain(geo: &TetGeometry, u: &[[f64; 3]; 4]) -> [f64; 6] {
+pub fn strain<T: Real>(geo: &TetGeometry<T>, u: &[[T; 3]; 4]) -> [T; 6] {
     // Displacement gradient h_ij = sum_a u_a,i g_a,j, written out.
     let g = &geo.grad;
     let h =
@@ -116,17 +130,17 @@ pub fn strain(geo: &TetGeometry, u: &[[f64; 3]; 4]) -> [f64; 6] {
         h(0, 0),
         h(1, 1),
         h(2, 2),
-        0.5 * (h(1, 2) + h(2, 1)),
-        0.5 * (h(0, 2) + h(2, 0)),
-        0.5 * (h(0, 1) + h(1, 0)),
+        T::HALF * (h(1, 2) + h(2, 1)),
+        T::HALF * (h(0, 2) + h(2, 0)),
+        T::HALF * (h(0, 1) + h(1, 0)),
     ]
 }
 
 /// Hooke's law: stress (MPa) from strain, same Voigt order.
 #[inline(always)]
-pub fn stress(lambda: f64, mu: f64, e: &[f64; 6]) -> [f64; 6] {
+pub fn stress<T: Real>(lambda: T, mu: T, e: &[T; 6]) -> [T; 6] {
     let tr = lambda * (e[0] + e[1] + e[2]);
-    let m2 = 2.0 * mu;
+    let m2 = mu + mu;
     [
         tr + m2 * e[0],
         tr + m2 * e[1],
@@ -138,20 +152,21 @@ pub fn stress(lambda: f64, mu: f64, e: &[f64; 6]) -> [f64; 6] {
 }
 
 /// Internal (resisting) nodal forces `f_a = V sigma grad N_a` (N) and the
-/// strain energy `V sigma:eps / 2` (N mm) of a tet.
+/// strain energy `V sigma:eps / 2` (N mm) of a tet, in the scalar type of
+/// its geometry.
 #[inline(always)]
-pub fn internal_force(geo: &TetGeometry, lambda: f64, mu: f64, u: &[[f64; 3]; 4]) -> ([[f64; 3]; 4], f64) {
+pub fn internal_force<T: Real>(geo: &TetGeometry<T>, lambda: T, mu: T, u: &[[T; 3]; 4]) -> ([[T; 3]; 4], T) {
     let e = strain(geo, u);
     let s = stress(lambda, mu, &e);
     let v = geo.volume;
-    let mut f = [[0.0; 3]; 4];
+    let mut f = [[T::ZERO; 3]; 4];
     for (fa, g) in f.iter_mut().zip(&geo.grad) {
         fa[0] = v * (s[0] * g[0] + s[5] * g[1] + s[4] * g[2]);
         fa[1] = v * (s[5] * g[0] + s[1] * g[1] + s[3] * g[2]);
         fa[2] = v * (s[4] * g[0] + s[3] * g[1] + s[2] * g[2]);
     }
-    let energy =
-        0.5 * v * (s[0] * e[0] + s[1] * e[1] + s[2] * e[2] + 2.0 * (s[3] * e[3] + s[4] * e[4] + s[5] * e[5]));
+    let shear = s[3] * e[3] + s[4] * e[4] + s[5] * e[5];
+    let energy = T::HALF * v * (s[0] * e[0] + s[1] * e[1] + s[2] * e[2] + (shear + shear));
     (f, energy)
 }
 

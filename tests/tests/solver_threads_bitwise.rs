@@ -1,5 +1,6 @@
 //! Goal: the same scene and seed give a bitwise identical stress-strain
-//! CSV (and summary figures) on 1 and 2 threads.
+//! CSV (and summary figures) on 1 and 2 threads, in f64 and in f32
+//! (`precision = "f32"`).
 //!
 //! Geometry: the paper's specimen 1.5 x 0.5 x 2.5 mm, Case 2 mesh (several
 //! parallel parts of `explicit::PART_TETS` tets, plus elements crossing
@@ -17,11 +18,23 @@
 use hfdem::explicit::PART_TETS;
 use hfdem::output::rows_csv;
 use hfdem::run::{Quiet, run};
-use hfdem::scene::Scene;
+use hfdem::scene::{Precision, Scene};
 
 #[test]
 fn one_and_two_threads_give_identical_csv() {
-    let mut scene = Scene::default();
+    one_and_two_threads_agree(Precision::F64);
+}
+
+#[test]
+fn one_and_two_threads_give_identical_csv_in_f32() {
+    one_and_two_threads_agree(Precision::F32);
+}
+
+fn one_and_two_threads_agree(precision: Precision) {
+    let mut scene = Scene {
+        precision,
+        ..Scene::default()
+    };
     scene.mesh.case = 2;
     scene.seed = 3;
     scene.loading.velocity = 3000.0;
@@ -42,8 +55,9 @@ fn one_and_two_threads_give_identical_csv() {
     let (two, t2) = go(2);
     let s = &one.summary;
     println!(
-        "Case 2: {} tets (~{} parts), {} cohesive, {} steps, {} rows; strength {:.1} MPa, damaged {}, failed {}, \
+        "Case 2 ({}): {} tets (~{} parts), {} cohesive, {} steps, {} rows; strength {:.1} MPa, damaged {}, failed {}, \
          fragments {}; 1 thread {t1:.2} s, 2 threads {t2:.2} s",
+        precision.name(),
         s.tets,
         s.tets.div_ceil(PART_TETS),
         s.cohesive,
@@ -56,6 +70,10 @@ fn one_and_two_threads_give_identical_csv() {
     );
     assert!(s.tets >= 3 * PART_TETS, "mesh too small for several parts");
     assert!(s.failed > 0, "no failure: the test would not cover the slow path");
+    assert_eq!(
+        (one.summary.precision, two.summary.precision),
+        (precision, precision)
+    );
     assert_eq!(one.summary.threads, 1);
     assert_eq!(two.summary.threads, 2);
     let (a, b) = (rows_csv(&one.rows), rows_csv(&two.rows));
