@@ -157,6 +157,9 @@ pub struct ParetoArgs {
     /// Mass scaling factors tried at the knob v0.
     #[arg(long, value_delimiter = ',')]
     pub mass_scalings: Vec<f64>,
+    /// The v0 (mm/s) the other precision (f32 against the f64 base) is tried at.
+    #[arg(long, value_delimiter = ',')]
+    pub precision_v0: Vec<f64>,
 }
 
 /// Options of `hfdem study merge`.
@@ -249,6 +252,7 @@ pub fn plan(kind: &StudyKind) -> Result<Option<(Plan, PathBuf, Execute)>, Error>
                 fast_velocities: a.fast_v0.clone(),
                 adaptive_velocities: a.adaptive_v0.clone(),
                 mass_scalings: a.mass_scalings.clone(),
+                precision_velocities: a.precision_v0.clone(),
             }),
             a.common.out("study-pareto"),
             a.common.how()?,

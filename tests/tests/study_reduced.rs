@@ -212,6 +212,7 @@ fn pareto_study_table_chart_and_recommendation_works() {
         fast_velocities: vec![],
         adaptive_velocities: vec![],
         mass_scalings: vec![],
+        precision_velocities: vec![],
     });
     let dir = temp("pareto");
     let (records, ex) = execute(&plan, &dir, quiet(Shard::default())).unwrap();

@@ -24,7 +24,7 @@ use serde::{Deserialize, Serialize};
 use super::figures::{Chart, Kind, Series, plot};
 use super::{Ensemble, Measures, Record, RunSpec, group_stats, group_table, report_header, tag, write_data};
 use crate::Error;
-use crate::scene::{Integration, Scene, StepRule};
+use crate::scene::{Integration, Precision, Scene, StepRule};
 
 /// The strength error a recommended setting must stay within.
 pub const STRENGTH_TOLERANCE: f64 = 0.01;
@@ -50,6 +50,9 @@ pub struct Knobs {
     /// Mass scaling factor (1 = none).
     #[serde(default = "unit")]
     pub mass_scaling: f64,
+    /// Floating-point precision of the elements.
+    #[serde(default)]
+    pub precision: Precision,
 }
 
 fn unit() -> f64 {
@@ -61,7 +64,7 @@ fn unit() -> f64 {
 pub struct Setting {
     /// File-name-safe name.
     pub name: String,
-    /// Which knob it turns ("reference", "v0", "v0+ramp", "time step", "mesh", "integration").
+    /// Which knob it turns ("reference", "v0", "v0+ramp", "time step", "mesh", "integration", "adaptive loading", "precision", "mass scaling").
     pub knob: String,
     /// Its knobs.
     pub knobs: Knobs,
@@ -106,6 +109,10 @@ pub struct ParetoStudy {
     /// Mass scaling factors tried at `knob_velocity`.
     #[serde(default)]
     pub mass_scalings: Vec<f64>,
+    /// The v0 (mm/s) the other precision (f32, or f64 if the base is f32)
+    /// is tried at, at the reference safety and each of `velocity_safeties`.
+    #[serde(default)]
+    pub precision_velocities: Vec<f64>,
 }
 
 impl ParetoStudy {
@@ -132,6 +139,7 @@ impl ParetoStudy {
             integration: b.cohesive.integration,
             fast_velocity: 0.0,
             mass_scaling: b.time.mass_scaling,
+            precision: b.precision,
         }
     }
 
@@ -263,6 +271,28 @@ impl ParetoStudy {
                 }
             }
         }
+        let other = match r.precision {
+            Precision::F64 => Precision::F32,
+            Precision::F32 => Precision::F64,
+        };
+        for &safety in &safeties {
+            for &v in &self.precision_velocities {
+                let mut name = format!("v0-{}-{}", tag(v), other.name());
+                if safety != r.safety {
+                    let _ = write!(name, "-safety-{}", tag(safety));
+                }
+                push(
+                    name,
+                    "precision",
+                    Knobs {
+                        velocity: v,
+                        precision: other,
+                        safety,
+                        ..r
+                    },
+                );
+            }
+        }
         for &m in &self.mass_scalings {
             push(
                 format!("mass-{}{suffix}", tag(m)),
@@ -294,6 +324,7 @@ impl ParetoStudy {
         s.cohesive.integration = k.integration;
         s.loading.fast_velocity = k.fast_velocity;
         s.time.mass_scaling = k.mass_scaling;
+        s.precision = k.precision;
         s
     }
 
@@ -350,11 +381,12 @@ impl ParetoStudy {
         let r = self.reference();
         let _ = writeln!(
             out,
-            "Reference: v0 = {} mm/s, no ramp, {} x the critical step, Case {}, {:?} integration, f64; {} seed(s) from {}, shared by all settings. Wall time is setup + loop of one single-threaded run; runs shared the cores with each other (`--jobs 1` for clean timings). Ramps last {} of the time to the onset strain.\n",
+            "Reference: v0 = {} mm/s, no ramp, {} x the critical step, Case {}, {:?} integration, {}; {} seed(s) from {}, shared by all settings. Wall time is setup + loop of one single-threaded run; runs shared the cores with each other (`--jobs 1` for clean timings). Ramps last {} of the time to the onset strain.\n",
             r.velocity,
             r.safety,
             r.case,
             r.integration,
+            r.precision.name(),
             self.ensemble.realizations,
             self.ensemble.first_seed,
             self.ramp_fraction
@@ -408,7 +440,7 @@ impl ParetoStudy {
         out.push_str("## Per setting\n\n");
         out.push_str(&group_table(&stats));
         out.push_str(
-            "\n## Knobs not swept\n\n- f32 against f64: the solver is f64 only (the kernel is generic, the explicit loop is not), so there is no precision knob in the scene yet.\n- Adaptive loading (`--fast-v0` at `--adaptive-v0`: fast while nothing is damaged, a slow-down of two wave transits to v0 once damage starts) and mass scaling (`--mass-scalings`, at the knob v0) are knobs when asked for; a setting absent from the table was not asked for. Mass scaling by f is the same scene as v0 x sqrt(f) unscaled (same steps, same curve: `tests/tests/solver_loading_knobs.rs`).\n- The mesh knob changes the flaws too (another mesh, other facets), so its error mixes discretisation and realization.\n\n## Files\n\n- `pareto.csv`, `pareto.json`: the table; `pareto.png/svg`: wall time against strength error (log-log), Pareto front marked.\n- `runs.csv`, `groups.csv`, `results.json`, `runs/<id>/result.json` (with each run's stress-strain curve).\n",
+            "\n## Knobs\n\n- f32 against f64 (`--precision-v0`): f32 elements, states and forces, f64 nodes and sums (`scene::Precision`).\n- Adaptive loading (`--fast-v0` at `--adaptive-v0`: fast while nothing is damaged, a slow-down of two wave transits to v0 once damage starts) and mass scaling (`--mass-scalings`, at the knob v0) are knobs when asked for; a setting absent from the table was not asked for. Mass scaling by f is the same scene as v0 x sqrt(f) unscaled (same steps, same curve: `tests/tests/solver_loading_knobs.rs`).\n- The mesh knob changes the flaws too (another mesh, other facets), so its error mixes discretisation and realization.\n\n## Files\n\n- `pareto.csv`, `pareto.json`: the table; `pareto.png/svg`: wall time against strength error (log-log), Pareto front marked.\n- `runs.csv`, `groups.csv`, `results.json`, `runs/<id>/result.json` (with each run's stress-strain curve).\n",
         );
         crate::output::write_text(dir, "report.md", &out)?;
         Ok(())
@@ -736,6 +768,7 @@ mod tests {
             fast_velocities: vec![1.0, 100.0],
             adaptive_velocities: vec![],
             mass_scalings: vec![4.0],
+            precision_velocities: vec![10.0],
         };
         let s = p.settings();
         assert_eq!(s[0].name, "reference");
@@ -749,10 +782,12 @@ mod tests {
         // v0 {1, 10} x ramp {no, yes} x safety {0.5, 0.9} minus the reference, then
         // safety 0.9 at v0 = 1 is a duplicate, paper rule, gauss, case 2,
         // adaptive loading at v0 = 1 (v_fast = 1 is none) x safety {0.5, 0.9},
-        // mass scaling.
-        assert_eq!(s.len(), 8 + 3 + 2 + 1);
+        // f32 at v0 = 10 x safety {0.5, 0.9}, mass scaling.
+        assert_eq!(s.len(), 8 + 3 + 2 + 2 + 1);
         assert_eq!(s[11].name, "v0-1-fast-100");
         assert_eq!(s[12].name, "v0-1-fast-100-safety-0.9");
-        assert_eq!(s[13].name, "mass-4");
+        assert_eq!(s[13].name, "v0-10-f32");
+        assert_eq!(s[14].name, "v0-10-f32-safety-0.9");
+        assert_eq!(s[15].name, "mass-4");
     }
 }
