@@ -177,7 +177,7 @@ pub fn forces<T: Real>(
     law: &CohesiveLaw<T>,
     chunk: CohesiveChunk<'_, T>,
     u: &[[f64; 3]],
-    mut force: NodeForces<'_, T>,
+    mut force: impl Scatter<T>,
     energy: bool,
 ) -> (CohesiveEnergy, CohesiveCounts) {
     let p = law.params();
@@ -232,7 +232,7 @@ pub fn forces<T: Real>(
                         [0, 1, 2].map(|i| k2 * dg[i] + (k1 - k2) * dn * normal[i])
                     })
                 };
-                force.add(nodes, &spread(chunk.integration, &gauss, w, &t));
+                force.add(e, nodes, &spread(chunk.integration, &gauss, w, &t));
                 if energy {
                     for g in 0..POINTS {
                         let dn = dot(d[g], normal);
@@ -272,7 +272,7 @@ pub fn forces<T: Real>(
                 let w = chunk.weight[e];
                 let frame = &frames[k];
                 let t = [0, 1, 2].map(|g| frame.global(&traction[POINTS * k + g]));
-                force.add(&chunk.nodes[e], &spread(chunk.integration, &gauss, w, &t));
+                force.add(e, &chunk.nodes[e], &spread(chunk.integration, &gauss, w, &t));
                 let mut elastic = true;
                 for g in 0..POINTS {
                     let st = new[POINTS * k + g];
@@ -321,15 +321,41 @@ pub struct NodeForces<'a, T = f64> {
     pub offset: u32,
 }
 
-impl<T: Real> NodeForces<'_, T> {
-    /// Adds `values[k]` to node `nodes[k]`, in order.
+/// Where an element puts its node forces: added into the node array
+/// ([`NodeForces`]) or kept per element for a later gather
+/// ([`SlotForces`]).
+pub trait Scatter<T> {
+    /// Adds `values[k]` to node `nodes[k]` of element `e` (the index in
+    /// its chunk), in order.
+    fn add<const N: usize>(&mut self, e: usize, nodes: &[u32; N], values: &[[T; 3]; N]);
+}
+
+impl<T: Real> Scatter<T> for NodeForces<'_, T> {
     #[inline(always)]
-    pub fn add<const N: usize>(&mut self, nodes: &[u32; N], values: &[[T; 3]; N]) {
+    fn add<const N: usize>(&mut self, _: usize, nodes: &[u32; N], values: &[[T; 3]; N]) {
         for (v, x) in nodes.iter().zip(values) {
             let f = &mut self.f[(v - self.offset) as usize];
             f[0] += x[0];
             f[1] += x[1];
             f[2] += x[2];
+        }
+    }
+}
+
+/// Element node forces kept in per-element slots, `N` per element of an
+/// `N`-node chunk (the elements that cross parallel parts: each part's
+/// nodes gather them afterwards, in slot order).
+#[derive(Debug)]
+pub struct SlotForces<'a, T = f64> {
+    /// The slots of element `e` are `N e .. N (e + 1)`.
+    pub f: &'a mut [[T; 3]],
+}
+
+impl<T: Real> Scatter<T> for SlotForces<'_, T> {
+    #[inline(always)]
+    fn add<const N: usize>(&mut self, e: usize, _: &[u32; N], values: &[[T; 3]; N]) {
+        if let Some(slots) = self.f.get_mut(N * e..N * (e + 1)) {
+            slots.copy_from_slice(values);
         }
     }
 }

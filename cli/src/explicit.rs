@@ -5,11 +5,14 @@
 //! never by the thread count): contiguous ranges of tets that own a
 //! contiguous range of nodes. A part's tets and cohesive elements that
 //! touch only its own nodes are assembled in parallel with the other
-//! parts, each into its own slice of the force array; the elements that
-//! cross parts are assembled afterwards, in a fixed order. Every node's
-//! force is therefore summed in the same order on any number of threads,
-//! and the result is bitwise the same. Sums over the model (reactions,
-//! energies) are taken per part and then in part order.
+//! parts, each into its own slice of the force array. An element that
+//! crosses parts belongs to the lowest part it touches, which computes
+//! its node forces into the element's own *slots*; a second parallel pass
+//! then has every part gather the slots of its nodes, in slot order.
+//! Every node's force is therefore summed in the same order on any number
+//! of threads, and the result is bitwise the same, with no serial phase.
+//! Sums over the model (reactions, energies) are taken per part and then
+//! in part order.
 //!
 //! The model is generic over the scalar type `T` of its elements
 //! ([`Model<f32>`] for `precision = "f32"`, see
@@ -23,7 +26,7 @@ use hfdem_kernel::{CohesiveLaw, CohesiveState, MIN_STRENGTH_FRACTION, Real};
 use rayon::prelude::*;
 
 use crate::Error;
-use crate::cohesive::{self, Cohesive, CohesiveChunk, NodeForces, POINTS};
+use crate::cohesive::{self, Cohesive, CohesiveChunk, NodeForces, POINTS, Scatter, SlotForces};
 use crate::insertion::CohesiveMesh;
 use crate::scene::Integration;
 use crate::solid::{self, Elastic, TetGeometry};
@@ -32,9 +35,8 @@ use crate::solid::{self, Elastic, TetGeometry};
 pub const CHUNK: usize = 2048;
 
 /// Tets per part (about; fixed, so results do not depend on threads).
-/// Larger parts leave fewer elements crossing parts, which are assembled
-/// serially: on Case 4, 320 tets per part gave 86.0/50.5 ns per tet-step
-/// (1/2 threads), 1024 gives 62.4/36.8 ns.
+/// Larger parts leave fewer elements crossing parts (10.6 % of the
+/// cohesive elements on Case 4 at 1024), which go through slots.
 pub const PART_TETS: usize = 1024;
 
 /// Models with fewer parts run on one thread: below it the cost of
@@ -42,15 +44,25 @@ pub const PART_TETS: usize = 1024;
 pub const PARALLEL_PARTS: usize = 3;
 
 /// A contiguous range of tets and the nodes they own, with the cohesive
-/// elements that touch only those nodes.
+/// elements that touch only those nodes and the crossing elements it
+/// computes.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Part {
     /// Tets.
     pub tets: std::ops::Range<usize>,
     /// Nodes owned.
     pub nodes: std::ops::Range<usize>,
-    /// Cohesive elements (model order).
+    /// Cohesive elements on its own nodes only (model order).
     pub cohesive: std::ops::Range<usize>,
+    /// Its tets that use nodes of other parts (indices into `Model::cross_tets`).
+    pub cross_tets: std::ops::Range<usize>,
+    /// Cohesive elements crossing parts whose lowest part it is (model order).
+    pub cross_cohesive: std::ops::Range<usize>,
+    /// Slots of its crossing elements in `Model::slots`: 4 per tet, then 6
+    /// per cohesive element.
+    pub slots: std::ops::Range<usize>,
+    /// Its entries of `Model::gather`.
+    pub gather: std::ops::Range<usize>,
 }
 
 /// Boundary-condition flags of a node.
@@ -98,10 +110,15 @@ pub struct Model<T = f64> {
     pub force: Vec<[T; 3]>,
     /// Parallel parts.
     pub parts: Vec<Part>,
-    /// Tets that use nodes of another part (assembled after the parts).
+    /// Tets that use nodes of another part (through slots).
     pub cross_tets: Vec<u32>,
-    /// Cohesive elements `cross_cohesive..` touch several parts.
+    /// Cohesive elements `cross_cohesive..` touch several parts (through slots).
     pub cross_cohesive: usize,
+    /// Node forces of the crossing elements, per element node.
+    pub slots: Vec<[T; 3]>,
+    /// `[node - part's first node, slot]`: what each part's nodes gather,
+    /// part by part, in slot order.
+    pub gather: Vec<[u32; 2]>,
     /// Nodes of the loaded top face (z = Lz).
     pub top: Vec<u32>,
     /// Nodes of the supported bottom face (z = 0).
@@ -150,6 +167,13 @@ impl Model<f64> {
     /// the fewest constraints that remove the rigid-body modes; top v_z
     /// prescribed), and the parallel parts.
     pub fn new(mesh: &CohesiveMesh, spec: ModelSpec<'_>) -> Result<Self, Error> {
+        Self::with_part_tets(mesh, spec, PART_TETS)
+    }
+
+    /// [`Model::new`] with parts of about `part_tets` tets instead of
+    /// [`PART_TETS`] (`usize::MAX`: one part, nothing crosses; for
+    /// checking the part assembly against a single part).
+    pub fn with_part_tets(mesh: &CohesiveMesh, spec: ModelSpec<'_>, part_tets: usize) -> Result<Self, Error> {
         let n = mesh.nodes.len();
         if spec.strength.len() != mesh.cohesive.len() {
             return Err(Error::InvalidValue {
@@ -224,7 +248,7 @@ impl Model<f64> {
         // first tet that uses it (insertion numbers nodes by first use, so
         // these are contiguous ranges, checked below).
         let n_tets = mesh.tets.len();
-        let n_parts = n_tets.div_ceil(PART_TETS).max(1);
+        let n_parts = n_tets.div_ceil(part_tets.max(1)).max(1);
         let mut owner = vec![u32::MAX; n];
         let mut parts = Vec::with_capacity(n_parts);
         let mut cross_tets = Vec::new();
@@ -249,6 +273,10 @@ impl Model<f64> {
                 tets,
                 nodes: node_start..node_end,
                 cohesive: 0..0,
+                cross_tets: 0..0,
+                cross_cohesive: 0..0,
+                slots: 0..0,
+                gather: 0..0,
             });
             node_start = node_end;
         }
@@ -258,17 +286,22 @@ impl Model<f64> {
                 reason: "nodes are not numbered by first use in tet order (or some are unused)".into(),
             });
         }
-        // Cohesive elements in structure-of-arrays form, grouped by part
-        // (elements crossing parts last), keeping mesh order within a group.
+        // Cohesive elements in structure-of-arrays form, grouped by part,
+        // then the crossing ones grouped by their lowest part, keeping mesh
+        // order within a group.
         let m = mesh.cohesive.len();
         let group = |c: &crate::insertion::CohesiveElement| {
-            let p = owner[c.nodes_a[0] as usize];
-            let all = c
-                .nodes_a
-                .iter()
-                .chain(&c.nodes_b)
-                .all(|v| owner[*v as usize] == p);
-            if all { p as usize } else { n_parts }
+            let mut lo = u32::MAX;
+            let mut hi = 0;
+            for v in c.nodes_a.iter().chain(&c.nodes_b) {
+                lo = lo.min(owner[*v as usize]);
+                hi = hi.max(owner[*v as usize]);
+            }
+            if lo == hi {
+                lo as usize
+            } else {
+                n_parts + lo as usize
+            }
         };
         let mut order: Vec<u32> = (0..m as u32).collect();
         order.sort_by_key(|e| (group(&mesh.cohesive[*e as usize]), *e));
@@ -283,7 +316,7 @@ impl Model<f64> {
             source: order.clone(),
             integration: spec.integration,
         };
-        let mut counts = vec![0usize; n_parts + 1];
+        let mut counts = vec![0usize; 2 * n_parts];
         for e in &order {
             let c = &mesh.cohesive[*e as usize];
             counts[group(c)] += 1;
@@ -302,6 +335,39 @@ impl Model<f64> {
             part.cohesive = start..start + count;
             start += count;
         }
+        let cross_cohesive = start;
+        for (part, count) in parts.iter_mut().zip(&counts[n_parts..]) {
+            part.cross_cohesive = start..start + count;
+            start += count;
+        }
+        // Slots and what each part gathers, in slot order.
+        let node_starts: Vec<u32> = parts.iter().map(|p| p.nodes.start as u32).collect();
+        let mut slot = 0;
+        let mut gathers: Vec<Vec<[u32; 2]>> = vec![Vec::new(); n_parts];
+        let mut take = |nodes: &[u32], slot: &mut usize| {
+            for v in nodes {
+                let q = owner[*v as usize] as usize;
+                gathers[q].push([*v - node_starts[q], *slot as u32]);
+                *slot += 1;
+            }
+        };
+        for part in parts.iter_mut() {
+            let first = slot;
+            part.cross_tets = cross_tets.partition_point(|t| (*t as usize) < part.tets.start)
+                ..cross_tets.partition_point(|t| (*t as usize) < part.tets.end);
+            for t in &cross_tets[part.cross_tets.clone()] {
+                take(&mesh.tets[*t as usize], &mut slot);
+            }
+            for e in part.cross_cohesive.clone() {
+                take(&cohesive.nodes[e], &mut slot);
+            }
+            part.slots = first..slot;
+        }
+        let mut gather = Vec::with_capacity(slot);
+        for (part, g) in parts.iter_mut().zip(gathers) {
+            part.gather = gather.len()..gather.len() + g.len();
+            gather.extend(g);
+        }
         Ok(Model {
             x0: mesh.nodes.clone(),
             mass,
@@ -317,7 +383,9 @@ impl Model<f64> {
             force: vec![[0.0; 3]; n],
             parts,
             cross_tets,
-            cross_cohesive: start,
+            cross_cohesive,
+            slots: vec![[0.0; 3]; slot],
+            gather,
             top,
             bottom,
             size,
@@ -397,6 +465,8 @@ impl Model<f64> {
             parts: self.parts.clone(),
             cross_tets: self.cross_tets.clone(),
             cross_cohesive: self.cross_cohesive,
+            slots: self.slots.iter().map(|f| f.map(to)).collect(),
+            gather: self.gather.clone(),
             top: self.top.clone(),
             bottom: self.bottom.clone(),
             size: self.size,
@@ -432,6 +502,8 @@ impl<T: Real> Model<T> {
             + bytes(&self.tets)
             + bytes(&self.geo)
             + bytes(&self.cross_tets)
+            + bytes(&self.slots)
+            + bytes(&self.gather)
             + bytes(&c.nodes)
             + bytes(&c.x0)
             + bytes(&c.weight)
@@ -448,11 +520,11 @@ impl<T: Real> Model<T> {
     }
 
     /// Assembles the internal (resisting) forces of every tet and
-    /// cohesive element at the current displacements into `force`
-    /// (parts in parallel, then the elements that cross parts); with
-    /// `energy`, also the elastic and dissipated energies (kinetic left at
-    /// 0). Returns the energies and the number of cohesive points the
-    /// kernel rejected.
+    /// cohesive element at the current displacements into `force` (parts
+    /// in parallel, the crossing elements into their slots; then every
+    /// part gathers its slots, in parallel); with `energy`, also the
+    /// elastic and dissipated energies (kinetic left at 0). Returns the
+    /// energies and the number of cohesive points the kernel rejected.
     pub fn compute_forces(&mut self, energy: bool) -> (Energy, usize) {
         let (lambda, mu) = self.elastic.lame();
         let (lambda, mu) = (T::from_f64(lambda), T::from_f64(mu));
@@ -460,6 +532,7 @@ impl<T: Real> Model<T> {
         let tets = &self.tets;
         let geo = &self.geo;
         let law = &self.law;
+        let cross_tets = self.cross_tets.as_slice();
         let c = &mut self.cohesive;
         let integration = c.integration;
         let arrays = CohesiveArrays {
@@ -470,56 +543,112 @@ impl<T: Real> Model<T> {
             limit2: &c.limit2,
             integration,
         };
-        // Disjoint slices per part: node forces and cohesive states.
+        // Disjoint slices per part: node forces, slots, and the states and
+        // flags of its own and of its crossing cohesive elements (these
+        // follow all the own ones).
+        let (state_own, state_cross) = c.state.split_at_mut(POINTS * self.cross_cohesive);
+        let (elastic_own, elastic_cross) = c.elastic.split_at_mut(self.cross_cohesive);
         let mut force_rest: &mut [[T; 3]] = &mut self.force;
-        let mut state_rest: &mut [CohesiveState<T>] = &mut c.state;
-        let mut elastic_rest: &mut [bool] = &mut c.elastic;
+        let mut slots_rest: &mut [[T; 3]] = &mut self.slots;
+        let mut own_rest = (state_own, elastic_own);
+        let mut cross_rest = (state_cross, elastic_cross);
         let mut work = Vec::with_capacity(self.parts.len());
         for part in &self.parts {
-            let (f, rest) = core::mem::take(&mut force_rest).split_at_mut(part.nodes.len());
-            force_rest = rest;
-            let (st, rest) = core::mem::take(&mut state_rest).split_at_mut(POINTS * part.cohesive.len());
-            state_rest = rest;
-            let (el, rest) = core::mem::take(&mut elastic_rest).split_at_mut(part.cohesive.len());
-            elastic_rest = rest;
-            work.push((part, f, (st, el)));
+            work.push(PartWork {
+                part,
+                force: split_front(&mut force_rest, part.nodes.len()),
+                slots: split_front(&mut slots_rest, part.slots.len()),
+                own: (
+                    split_front(&mut own_rest.0, POINTS * part.cohesive.len()),
+                    split_front(&mut own_rest.1, part.cohesive.len()),
+                ),
+                cross: (
+                    split_front(&mut cross_rest.0, POINTS * part.cross_cohesive.len()),
+                    split_front(&mut cross_rest.1, part.cross_cohesive.len()),
+                ),
+            });
         }
-        let cross = self.cross_tets.as_slice();
-        let tet_force = |t: usize, forces: &mut NodeForces<'_, T>| {
+        let tet_force = |t: usize| {
             let tet = &tets[t];
             let corners = tet.map(|v| u[v as usize].map(T::from_f64));
             let (f, e) = solid::internal_force(&geo[t], lambda, mu, &corners);
-            forces.add(tet, &f);
-            e.to_f64()
+            (tet, f, e.to_f64())
         };
-        let assemble = |(part, f, st): PartWork<'_, T>| {
-            f.fill([T::ZERO; 3]);
+        let assemble = |w: PartWork<'_, T>| {
+            let part = w.part;
+            w.force.fill([T::ZERO; 3]);
             let mut forces = NodeForces {
-                f,
+                f: w.force,
                 offset: part.nodes.start as u32,
             };
+            let (tet_slots, cohesive_slots) = w
+                .slots
+                .split_at_mut((4 * part.cross_tets.len()).min(w.slots.len()));
+            let mut tet_slots = SlotForces { f: tet_slots };
             let mut out = Energy::default();
-            let mut next_cross = cross.partition_point(|t| (*t as usize) < part.tets.start);
+            let cross = &cross_tets[part.cross_tets.clone()];
+            let mut next_cross = 0;
             for t in part.tets.clone() {
                 if cross.get(next_cross) == Some(&(t as u32)) {
                     next_cross += 1;
                     continue;
                 }
-                out.tets += tet_force(t, &mut forces);
+                let (tet, f, e) = tet_force(t);
+                forces.add(0, tet, &f);
+                out.tets += e;
             }
-            let (e, counts) =
-                cohesive::forces(law, arrays.chunk(part.cohesive.clone(), st), u, forces, energy);
+            for (k, t) in cross.iter().enumerate() {
+                let (tet, f, e) = tet_force(*t as usize);
+                tet_slots.add(k, tet, &f);
+                out.tets += e;
+            }
+            let (e, own) =
+                cohesive::forces(law, arrays.chunk(part.cohesive.clone(), w.own), u, forces, energy);
             out.cohesive = e.elastic;
             out.dissipated = e.dissipated;
-            (out, counts.rejected)
+            let (e, crossing) = cohesive::forces(
+                law,
+                arrays.chunk(part.cross_cohesive.clone(), w.cross),
+                u,
+                SlotForces { f: cohesive_slots },
+                energy,
+            );
+            out.cohesive += e.elastic;
+            out.dissipated += e.dissipated;
+            (out, own.rejected + crossing.rejected)
         };
+        let parallel = self.parts.len() >= PARALLEL_PARTS;
         // Threads only pay off beyond a few parts; the result is the same.
-        let results: Vec<(Energy, usize)> = if work.len() >= PARALLEL_PARTS {
+        let results: Vec<(Energy, usize)> = if parallel {
             work.into_par_iter().map(assemble).collect()
         } else {
             work.into_iter().map(assemble).collect()
         };
-        // Then the elements that cross parts, in a fixed order.
+        // Every part adds the slots of its nodes, in slot order.
+        let slots = self.slots.as_slice();
+        let gather = self.gather.as_slice();
+        let mut force_rest: &mut [[T; 3]] = &mut self.force;
+        let mut gathers = Vec::with_capacity(self.parts.len());
+        for part in &self.parts {
+            gathers.push((
+                split_front(&mut force_rest, part.nodes.len()),
+                &gather[part.gather.clone()],
+            ));
+        }
+        let add = |(f, g): (&mut [[T; 3]], &[[u32; 2]])| {
+            for [node, slot] in g {
+                if let (Some(f), Some(s)) = (f.get_mut(*node as usize), slots.get(*slot as usize)) {
+                    f[0] += s[0];
+                    f[1] += s[1];
+                    f[2] += s[2];
+                }
+            }
+        };
+        if parallel {
+            gathers.into_par_iter().for_each(add);
+        } else {
+            gathers.into_iter().for_each(add);
+        }
         let mut total = Energy::default();
         let mut rejected = 0;
         for (e, r) in &results {
@@ -528,24 +657,6 @@ impl<T: Real> Model<T> {
             total.dissipated += e.dissipated;
             rejected += r;
         }
-        let mut forces = NodeForces {
-            f: &mut self.force,
-            offset: 0,
-        };
-        for t in cross {
-            total.tets += tet_force(*t as usize, &mut forces);
-        }
-        let r = self.cross_cohesive..arrays.nodes.len();
-        let (e, counts) = cohesive::forces(
-            law,
-            arrays.chunk(r, (state_rest, elastic_rest)),
-            u,
-            forces,
-            energy,
-        );
-        total.cohesive += e.elastic;
-        total.dissipated += e.dissipated;
-        rejected += counts.rejected;
         if !energy {
             total = Energy::default();
         }
@@ -770,13 +881,24 @@ impl Model<f64> {
     }
 }
 
-/// One part's share of a force evaluation: its nodes' forces and its
-/// cohesive elements' states and elastic flags.
-type PartWork<'a, T> = (
-    &'a Part,
-    &'a mut [[T; 3]],
-    (&'a mut [CohesiveState<T>], &'a mut [bool]),
-);
+/// One part's share of a force evaluation: its nodes' forces, its
+/// slots, and the states and elastic flags of its own and of its
+/// crossing cohesive elements.
+struct PartWork<'a, T> {
+    part: &'a Part,
+    force: &'a mut [[T; 3]],
+    slots: &'a mut [[T; 3]],
+    own: (&'a mut [CohesiveState<T>], &'a mut [bool]),
+    cross: (&'a mut [CohesiveState<T>], &'a mut [bool]),
+}
+
+/// Splits the first `n` items off `rest` (fewer if it is shorter).
+fn split_front<'a, X>(rest: &mut &'a mut [X], n: usize) -> &'a mut [X] {
+    let n = n.min(rest.len());
+    let (head, tail) = core::mem::take(rest).split_at_mut(n);
+    *rest = tail;
+    head
+}
 
 /// A chunk of the node arrays for the node update: (u, v), (1/m, flags), f.
 type NodeChunk<'a, T> = (
