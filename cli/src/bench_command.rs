@@ -24,6 +24,11 @@ pub struct BenchArgs {
     /// Precisions to time (see the scene's `precision`).
     #[arg(long, value_enum, value_delimiter = ',', default_values_t = [Precision::F64])]
     pub precision: Vec<Precision>,
+    /// Timings per configuration; the fastest and the median are shown
+    /// (on a shared machine the fastest is the machine's speed, the
+    /// others add what its neighbours took).
+    #[arg(long, default_value_t = 5)]
+    pub repeats: usize,
 }
 
 /// One timing.
@@ -39,8 +44,11 @@ pub struct Timing {
     pub threads: usize,
     /// Scalar type of the element arithmetic.
     pub precision: Precision,
-    /// Wall time per tet per step (ns), cohesive elements included.
+    /// Wall time per tet per step (ns), cohesive elements included: the
+    /// fastest of the repeats.
     pub ns_per_tet_step: f64,
+    /// The median of the repeats (ns).
+    pub median_ns_per_tet_step: f64,
     /// Model memory (bytes per tet, cohesive elements included).
     pub bytes_per_tet: f64,
 }
@@ -73,6 +81,7 @@ struct Job {
     dt: f64,
     threads: usize,
     steps: usize,
+    repeats: usize,
 }
 
 /// Times `model` (in the scalar type `job.precision` names) on a pool of
@@ -86,14 +95,21 @@ fn timing<T: Real>(model: &Model<T>, job: Job) -> Result<Timing, Error> {
             reason: e.to_string(),
         })?;
     let mut m = model.clone();
-    let ns = pool.install(|| time_steps(&mut m, job.dt, job.steps));
+    let mut ns: Vec<f64> = (0..job.repeats.max(1))
+        .map(|_| {
+            m.clone_from(model);
+            pool.install(|| time_steps(&mut m, job.dt, job.steps))
+        })
+        .collect();
+    ns.sort_by(f64::total_cmp);
     Ok(Timing {
         case: job.case,
         tets: m.tets.len(),
         cohesive: m.cohesive.len(),
         threads: pool.install(|| m.threads_used()),
         precision: job.precision,
-        ns_per_tet_step: ns,
+        ns_per_tet_step: ns[0],
+        median_ns_per_tet_step: ns[ns.len() / 2],
         bytes_per_tet: m.memory_bytes() as f64 / m.tets.len() as f64,
     })
 }
@@ -102,8 +118,8 @@ fn timing<T: Real>(model: &Model<T>, job: Job) -> Result<Timing, Error> {
 pub fn run(args: &BenchArgs) -> Result<(), Error> {
     let all = std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1);
     println!(
-        "{:>4} {:>7} {:>8} {:>7} {:>9} {:>14} {:>12}",
-        "case", "tets", "cohesive", "threads", "precision", "ns/tet-step", "bytes/tet"
+        "{:>4} {:>7} {:>8} {:>7} {:>9} {:>14} {:>8} {:>12}",
+        "case", "tets", "cohesive", "threads", "precision", "ns/tet-step", "median", "bytes/tet"
     );
     for case in &args.cases {
         let mut scene = Scene::default();
@@ -125,19 +141,21 @@ pub fn run(args: &BenchArgs) -> Result<(), Error> {
                     dt,
                     threads: n,
                     steps: args.steps,
+                    repeats: args.repeats,
                 };
                 let t = match precision {
                     Precision::F64 => timing(&model, job)?,
                     Precision::F32 => timing(&model.cast::<f32>()?, job)?,
                 };
                 println!(
-                    "{:>4} {:>7} {:>8} {:>7} {:>9} {:>14.1} {:>12.0}",
+                    "{:>4} {:>7} {:>8} {:>7} {:>9} {:>14.1} {:>8.1} {:>12.0}",
                     t.case,
                     t.tets,
                     t.cohesive,
                     t.threads,
                     t.precision.name(),
                     t.ns_per_tet_step,
+                    t.median_ns_per_tet_step,
                     t.bytes_per_tet
                 );
             }
