@@ -89,24 +89,62 @@ fn transform(chart: &Chart<'_>, (x, y): (f64, f64)) -> Option<(f64, f64)> {
     (x.is_finite() && y.is_finite()).then_some((x, y))
 }
 
-fn tick(log: bool, v: f64) -> String {
+/// Tick label of `v`; on a linear axis spanning `span`, with enough
+/// decimals to tell ticks about `span / 10` apart.
+fn tick(log: bool, span: f64, v: f64) -> String {
     let v = if log { 10f64.powf(v) } else { v };
     let a = v.abs();
     if a != 0.0 && !(1e-3..1e5).contains(&a) {
-        format!("{v:.1e}")
-    } else if a >= 100.0 || a == 0.0 {
-        format!("{v:.0}")
-    } else if a >= 1.0 {
-        format!("{v:.2}")
-            .trim_end_matches('0')
-            .trim_end_matches('.')
-            .to_string()
-    } else {
-        format!("{v:.4}")
-            .trim_end_matches('0')
-            .trim_end_matches('.')
-            .to_string()
+        return format!("{v:.1e}");
     }
+    let decimals = if log {
+        if a >= 100.0 || a == 0.0 {
+            0
+        } else if a >= 1.0 {
+            2
+        } else {
+            4
+        }
+    } else {
+        let step = span.abs() / 10.0;
+        if step > 0.0 && step.is_finite() {
+            (-step.log10()).ceil().clamp(0.0, 6.0) as usize
+        } else {
+            0
+        }
+    };
+    let text = format!("{v:.decimals$}");
+    if decimals > 0 && log {
+        text.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        text
+    }
+}
+
+/// The corner for the legend: the one whose box (40 % of the width, 40 %
+/// of the height) holds the fewest data points, upper left on a tie.
+fn legend_corner(data: &[Vec<(f64, f64)>], x: (f64, f64), y: (f64, f64)) -> SeriesLabelPosition {
+    let corners = [
+        (SeriesLabelPosition::UpperLeft, false, true),
+        (SeriesLabelPosition::UpperRight, true, true),
+        (SeriesLabelPosition::LowerLeft, false, false),
+        (SeriesLabelPosition::LowerRight, true, false),
+    ];
+    let inside = |v: f64, (lo, hi): (f64, f64), high: bool| {
+        let t = (v - lo) / (hi - lo);
+        if high { t > 0.6 } else { t < 0.4 }
+    };
+    let count = |right: bool, top: bool| {
+        data.iter()
+            .flatten()
+            .filter(|(px, py)| inside(*px, x, right) && inside(*py, y, top))
+            .count()
+    };
+    corners
+        .into_iter()
+        .map(|(pos, right, top)| (count(right, top), pos))
+        .min_by_key(|(n, _)| *n)
+        .map_or(SeriesLabelPosition::UpperLeft, |(_, pos)| pos)
 }
 
 fn draw<DB: DrawingBackend>(
@@ -174,8 +212,9 @@ where
         .build_cartesian_2d((x0 - xpad)..(x1 + xpad), ylo..(y1 + ypad))
         .map_err(|e| e.to_string())?;
     let (lx, ly) = (chart.log_x, chart.log_y);
-    let fx = move |v: &f64| tick(lx, *v);
-    let fy = move |v: &f64| tick(ly, *v);
+    let (sx, sy) = (x1 + xpad - (x0 - xpad), y1 + ypad - ylo);
+    let fx = move |v: &f64| tick(lx, sx, *v);
+    let fy = move |v: &f64| tick(ly, sy, *v);
     ctx.configure_mesh()
         .x_desc(chart.x_label)
         .y_desc(chart.y_label)
@@ -184,6 +223,7 @@ where
         .label_style(("sans-serif", 14))
         .draw()
         .map_err(|e| e.to_string())?;
+    let corner = legend_corner(&data, (x0 - xpad, x1 + xpad), (ylo, y1 + ypad));
     let mut legend = false;
     for (s, pts) in series.iter().zip(data) {
         let c = color(s.color);
@@ -227,7 +267,7 @@ where
             .background_style(WHITE.mix(0.85))
             .border_style(BLACK)
             .label_font(("sans-serif", 13))
-            .position(SeriesLabelPosition::UpperLeft)
+            .position(corner)
             .draw()
             .map_err(|e| e.to_string())?;
     }
