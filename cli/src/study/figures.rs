@@ -337,6 +337,26 @@ mod tests {
     use super::*;
 
     #[test]
+    fn ticks_tell_close_values_apart_works() {
+        assert_eq!(tick(false, 440.0, 200.0), "200");
+        assert_eq!(tick(false, 1.5, 0.5), "0.5");
+        assert_eq!(tick(false, 1.2, 306.4), "306.4");
+        assert_eq!(tick(false, 0.6, 306.4), "306.40");
+        assert_ne!(tick(false, 1.2, 306.2), tick(false, 1.2, 306.4));
+        assert_eq!(tick(true, 2.0, 2.0), "100");
+        assert_eq!(tick(true, 2.0, -2.0), "0.01");
+    }
+
+    #[test]
+    fn legend_goes_to_the_emptiest_corner_works() {
+        let upper_left = vec![vec![(0.1, 0.9), (0.2, 0.8), (0.9, 0.9), (0.9, 0.1)]];
+        let c = legend_corner(&upper_left, (0.0, 1.0), (0.0, 1.0));
+        assert!(matches!(c, SeriesLabelPosition::LowerLeft), "{c:?}");
+        let c = legend_corner(&[vec![(0.5, 0.5)]], (0.0, 1.0), (0.0, 1.0));
+        assert!(matches!(c, SeriesLabelPosition::UpperLeft), "{c:?}");
+    }
+
+    #[test]
     fn plot_log_axes_and_bars_works() {
         let dir = std::env::temp_dir().join(format!("hfdem-figures-{}", std::process::id()));
         let series = [
