@@ -160,6 +160,13 @@ impl ParetoStudy {
                 });
             }
         };
+        // Names of settings away from the reference safety say so.
+        let at_safety = |mut name: String, safety: f64| {
+            if safety != r.safety {
+                let _ = write!(name, "-safety-{}", tag(safety));
+            }
+            name
+        };
         let mut safeties = vec![r.safety];
         for s in &self.velocity_safeties {
             if !safeties.contains(s) {
@@ -172,16 +179,10 @@ impl ParetoStudy {
                     if ramp && !self.ramps {
                         continue;
                     }
-                    let mut name = format!("v0-{}", tag(v));
-                    if ramp {
-                        name.push_str("-ramp");
-                    }
-                    if safety != r.safety {
-                        let _ = write!(name, "-safety-{}", tag(safety));
-                    }
+                    let name = format!("v0-{}{}", tag(v), if ramp { "-ramp" } else { "" });
                     let knob = if ramp { "v0+ramp" } else { "v0" };
                     push(
-                        name,
+                        at_safety(name, safety),
                         knob,
                         Knobs {
                             velocity: v,
@@ -254,12 +255,8 @@ impl ParetoStudy {
         for &safety in &safeties {
             for &v in &adaptive_at {
                 for &fast in self.fast_velocities.iter().filter(|f| f.abs() > v.abs()) {
-                    let mut name = format!("v0-{}-fast-{}", tag(v), tag(fast));
-                    if safety != r.safety {
-                        let _ = write!(name, "-safety-{}", tag(safety));
-                    }
                     push(
-                        name,
+                        at_safety(format!("v0-{}-fast-{}", tag(v), tag(fast)), safety),
                         "adaptive loading",
                         Knobs {
                             velocity: v,
@@ -277,12 +274,8 @@ impl ParetoStudy {
         };
         for &safety in &safeties {
             for &v in &self.precision_velocities {
-                let mut name = format!("v0-{}-{}", tag(v), other.name());
-                if safety != r.safety {
-                    let _ = write!(name, "-safety-{}", tag(safety));
-                }
                 push(
-                    name,
+                    at_safety(format!("v0-{}-{}", tag(v), other.name()), safety),
                     "precision",
                     Knobs {
                         velocity: v,
