@@ -107,10 +107,13 @@ impl Plan {
         specs: &[RunSpec],
         records: &[Option<Record>],
     ) -> Result<(), Error> {
+        // The data every study writes, then the study's own figures and report.
+        let stats = group_stats(specs, records);
+        write_data(dir, specs, records, &stats)?;
         match self {
-            Plan::Mesh(s) => s.write_outputs(dir, specs, records),
-            Plan::Weibull(s) => s.write_outputs(dir, specs, records),
-            Plan::Pareto(s) => s.write_outputs(dir, specs, records),
+            Plan::Mesh(s) => s.write_outputs(dir, specs, records, &stats),
+            Plan::Weibull(s) => s.write_outputs(dir, specs, records, &stats),
+            Plan::Pareto(s) => s.write_outputs(dir, specs, records, &stats),
         }
     }
 

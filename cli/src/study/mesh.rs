@@ -13,7 +13,7 @@ use std::path::Path;
 use serde::{Deserialize, Serialize};
 
 use super::figures::{Chart, Kind, Series, mean_and_spread, plot};
-use super::{Ensemble, GroupStats, Record, RunSpec, group_stats, group_table, report_header, write_data};
+use super::{Ensemble, GroupStats, Record, RunSpec, group_table, report_header};
 use crate::Error;
 
 /// The paper's claim for Figure 3: strengths of the four meshes within 7 %.
@@ -89,15 +89,14 @@ impl MeshStudy {
         Ok(specs)
     }
 
-    /// Figures 3a, 3b, the data and the report.
+    /// Figures 3a, 3b and the report (the data: [`super::Plan::write_outputs`]).
     pub fn write_outputs(
         &self,
         dir: &Path,
         specs: &[RunSpec],
         records: &[Option<Record>],
+        stats: &[GroupStats],
     ) -> Result<(), Error> {
-        let stats = group_stats(specs, records);
-        write_data(dir, specs, records, &stats)?;
         for (k, (series, _)) in self.series().iter().enumerate() {
             let curves: Vec<Series> = specs
                 .iter()
@@ -174,7 +173,7 @@ impl MeshStudy {
             },
             &fig3b,
         )?;
-        crate::output::write_text(dir, "report.md", &self.report(specs, records, &stats))?;
+        crate::output::write_text(dir, "report.md", &self.report(specs, records, stats))?;
         Ok(())
     }
 

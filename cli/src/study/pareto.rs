@@ -22,7 +22,7 @@ use std::path::Path;
 use serde::{Deserialize, Serialize};
 
 use super::figures::{Chart, Kind, Series, plot};
-use super::{Ensemble, Measures, Record, RunSpec, group_stats, group_table, report_header, tag, write_data};
+use super::{Ensemble, GroupStats, Measures, Record, RunSpec, group_table, report_header, tag};
 use crate::Error;
 use crate::scene::{Integration, Precision, Scene, StepRule};
 
@@ -354,15 +354,14 @@ impl ParetoStudy {
         Ok(specs)
     }
 
-    /// The table, the chart, the data and the report.
+    /// The table, the chart and the report (the data: [`super::Plan::write_outputs`]).
     pub fn write_outputs(
         &self,
         dir: &Path,
         specs: &[RunSpec],
         records: &[Option<Record>],
+        stats: &[GroupStats],
     ) -> Result<(), Error> {
-        let stats = group_stats(specs, records);
-        write_data(dir, specs, records, &stats)?;
         let rows = self.rows(specs, records);
         crate::output::write_text(dir, "pareto.csv", &pareto_csv(&rows))?;
         let path = dir.join("pareto.json");
@@ -431,7 +430,7 @@ impl ParetoStudy {
             ),
         }
         out.push_str("## Per setting\n\n");
-        out.push_str(&group_table(&stats));
+        out.push_str(&group_table(stats));
         out.push_str(
             "\n## Knobs\n\n- f32 against f64 (`--precision-v0`): f32 elements, states and forces, f64 nodes and sums (`scene::Precision`).\n- Adaptive loading (`--fast-v0` at `--adaptive-v0`: fast while nothing is damaged, a slow-down of two wave transits to v0 once damage starts) and mass scaling (`--mass-scalings`, at the knob v0) are knobs when asked for; a setting absent from the table was not asked for. Mass scaling by f is the same scene as v0 x sqrt(f) unscaled (same steps, same curve: `tests/tests/solver_loading_knobs.rs`).\n- The mesh knob changes the flaws too (another mesh, other facets), so its error mixes discretisation and realization.\n\n## Files\n\n- `pareto.csv`, `pareto.json`: the table; `pareto.png/svg`: wall time against strength error (log-log), Pareto front marked.\n- `runs.csv`, `groups.csv`, `results.json`, `runs/<id>/result.json` (with each run's stress-strain curve).\n",
         );

@@ -11,9 +11,7 @@ use std::path::Path;
 use serde::{Deserialize, Serialize};
 
 use super::figures::{Chart, Kind, Series, mean_and_spread, plot};
-use super::{
-    Ensemble, GroupStats, Record, RunSpec, group_stats, group_table, report_header, tag, write_data,
-};
+use super::{Ensemble, GroupStats, Record, RunSpec, group_table, report_header, tag};
 use crate::Error;
 use crate::strengths_command::{StrengthStats, StrengthsArgs, histogram_csv, statistics};
 
@@ -140,15 +138,14 @@ impl WeibullStudy {
         }
     }
 
-    /// Figures 5, 6a, 6b, the data and the report.
+    /// Figures 5, 6a, 6b and the report (the data: [`super::Plan::write_outputs`]).
     pub fn write_outputs(
         &self,
         dir: &Path,
         specs: &[RunSpec],
         records: &[Option<Record>],
+        stats: &[GroupStats],
     ) -> Result<(), Error> {
-        let stats = group_stats(specs, records);
-        write_data(dir, specs, records, &stats)?;
         // Figure 5.
         let mut fig5 = Vec::new();
         let mut fractions =
@@ -300,7 +297,7 @@ impl WeibullStudy {
                 &s,
             )?;
         }
-        let report = self.report(specs, records, &stats, &table5, &strength, &modulus);
+        let report = self.report(specs, records, stats, &table5, &strength, &modulus);
         crate::output::write_text(dir, "report.md", &report)?;
         Ok(())
     }
