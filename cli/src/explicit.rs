@@ -27,7 +27,11 @@ use rayon::prelude::*;
 
 use crate::Error;
 use crate::cohesive::{self, Cohesive, CohesiveChunk, NodeForces, POINTS, Scatter, SlotForces};
+use crate::face_assembly::{
+    self, CohesiveData, ElementShare, Faces, PartFinish, PartPass, PassResult, Shared,
+};
 use crate::insertion::CohesiveMesh;
+use crate::lanes::LANES;
 use crate::scene::Integration;
 use crate::solid::{self, Elastic, TetGeometry};
 
@@ -88,8 +92,11 @@ pub struct Model<T = f64> {
     pub mass: Vec<f64>,
     /// 1/mass, 0 for massless nodes.
     pub inv_mass: Vec<f64>,
-    /// Boundary-condition flags ([`bc`]).
-    pub bc: Vec<u8>,
+    /// Boundary-condition flags ([`bc`]), read by [`Model::bc`] and set
+    /// by [`Model::update_bc`] (which keeps `constraints` in step).
+    bc: Vec<u8>,
+    /// What [`Model::advance`] reads of `bc`.
+    constraints: Constraints,
     /// Displacement (mm), f64 whatever `T`: the increments `dt v` of a
     /// step are far below the f32 resolution of `u` (see
     /// [`crate::scene::Precision`]).
@@ -125,6 +132,10 @@ pub struct Model<T = f64> {
     pub bottom: Vec<u32>,
     /// Specimen size (mm).
     pub size: [f64; 3],
+    /// The face assembly, used when it applies (fully split mesh, nodal
+    /// rule, K1 = K2; see [`crate::face_assembly`]); `None`: element by
+    /// element, with slots for the elements crossing parts.
+    pub faces: Option<Faces<T>>,
 }
 
 /// Energies of the model at one instant (N mm).
@@ -194,7 +205,7 @@ impl Model<f64> {
             }
             geo.push(g);
         }
-        let inv_mass = mass
+        let inv_mass: Vec<f64> = mass
             .iter()
             .map(|m| if *m > 0.0 { 1.0 / m } else { 0.0 })
             .collect();
@@ -244,6 +255,7 @@ impl Model<f64> {
         let roller = nearest([hi[0], lo[1], lo[2]]);
         bcf[pin as usize] |= bc::FIX_X | bc::FIX_Y;
         bcf[roller as usize] |= bc::FIX_Y;
+        let constraints = Constraints::new(&bcf, &inv_mass);
         // Parts: contiguous tet ranges; node i belongs to the part of the
         // first tet that uses it (insertion numbers nodes by first use, so
         // these are contiguous ranges, checked below).
@@ -253,8 +265,16 @@ impl Model<f64> {
         let mut parts = Vec::with_capacity(n_parts);
         let mut cross_tets = Vec::new();
         let mut node_start = 0;
+        // Part boundaries at multiples of LANES tets (blocks of the face assembly).
+        let boundary = |p: usize| {
+            if p == n_parts {
+                n_tets
+            } else {
+                p * n_tets / n_parts / LANES * LANES
+            }
+        };
         for p in 0..n_parts {
-            let tets = p * n_tets / n_parts..(p + 1) * n_tets / n_parts;
+            let tets = boundary(p)..boundary(p + 1);
             for t in tets.clone() {
                 let mut own = true;
                 for v in mesh.tets[t] {
@@ -368,11 +388,13 @@ impl Model<f64> {
             part.gather = gather.len()..gather.len() + g.len();
             gather.extend(g);
         }
+        let faces = Faces::build(&mesh.tets, &geo, &parts, &cohesive, &spec.law);
         Ok(Model {
             x0: mesh.nodes.clone(),
             mass,
             inv_mass,
             bc: bcf,
+            constraints,
             u: vec![[0.0; 3]; n],
             v: vec![[0.0; 3]; n],
             tets: mesh.tets.clone(),
@@ -389,6 +411,7 @@ impl Model<f64> {
             top,
             bottom,
             size,
+            faces,
         })
     }
 
@@ -438,6 +461,7 @@ impl Model<f64> {
                     .all(|s| s.damage <= U::ZERO && s.max_opening * s.max_opening < *l2)
             })
             .collect();
+        let geo: Vec<TetGeometry<U>> = self.geo.iter().map(|g| g.cast()).collect();
         let cohesive = Cohesive {
             nodes: c.nodes.clone(),
             x0: c.x0.iter().map(|x| x.map(|p| p.map(to))).collect(),
@@ -449,15 +473,21 @@ impl Model<f64> {
             source: c.source.clone(),
             integration: c.integration,
         };
+        let faces = self.faces.as_ref().and_then(|f| {
+            let mut faces = Faces::build(&self.tets, &geo, &self.parts, &cohesive, &law)?;
+            faces.isa = f.isa;
+            Some(faces)
+        });
         Ok(Model {
             x0: self.x0.clone(),
             mass: self.mass.clone(),
             inv_mass: self.inv_mass.clone(),
             bc: self.bc.clone(),
+            constraints: self.constraints.clone(),
             u: self.u.clone(),
             v: self.v.clone(),
             tets: self.tets.clone(),
-            geo: self.geo.iter().map(|g| g.cast()).collect(),
+            geo,
             elastic: self.elastic,
             cohesive,
             law,
@@ -470,7 +500,57 @@ impl Model<f64> {
             top: self.top.clone(),
             bottom: self.bottom.clone(),
             size: self.size,
+            faces,
         })
+    }
+}
+
+/// The boundary conditions as [`Model::advance`] applies them.
+#[derive(Debug, Clone, PartialEq)]
+struct Constraints {
+    /// Per node and component: 1/mass where the component is free, 0
+    /// where it is fixed or driven.
+    free_inv_mass: Vec<[f64; 3]>,
+    /// The fixed components, `[node, component]`.
+    fixed: Vec<[u32; 2]>,
+    /// The nodes whose z velocity is driven.
+    driven: Vec<u32>,
+}
+
+impl Constraints {
+    /// From the flags ([`bc`]) and inverse masses of the nodes.
+    fn new(flags: &[u8], inv_mass: &[f64]) -> Self {
+        let mut fixed = Vec::new();
+        let mut driven = Vec::new();
+        let free_inv_mass = flags
+            .iter()
+            .zip(inv_mass)
+            .enumerate()
+            .map(|(i, (flag, im))| {
+                if flag & bc::DRIVE_Z != 0 {
+                    driven.push(i as u32);
+                }
+                [0, 1, 2].map(|d| {
+                    if flag & (1 << d) != 0 {
+                        fixed.push([i as u32, d]);
+                    }
+                    let prescribed = flag & (1 << d) != 0 || (d == 2 && flag & bc::DRIVE_Z != 0);
+                    if prescribed { 0.0 } else { *im }
+                })
+            })
+            .collect();
+        Constraints {
+            free_inv_mass,
+            fixed,
+            driven,
+        }
+    }
+
+    /// Bytes held.
+    fn memory_bytes(&self) -> usize {
+        core::mem::size_of_val(self.free_inv_mass.as_slice())
+            + core::mem::size_of_val(self.fixed.as_slice())
+            + core::mem::size_of_val(self.driven.as_slice())
     }
 }
 
@@ -496,6 +576,7 @@ impl<T: Real> Model<T> {
             + bytes(&self.mass)
             + bytes(&self.inv_mass)
             + bytes(&self.bc)
+            + self.constraints.memory_bytes()
             + bytes(&self.u)
             + bytes(&self.v)
             + bytes(&self.force)
@@ -512,6 +593,7 @@ impl<T: Real> Model<T> {
             + bytes(&c.elastic)
             + bytes(&c.limit2)
             + bytes(&c.source)
+            + self.faces.as_ref().map_or(0, |f| f.memory_bytes())
     }
 
     /// Total mass (tonne).
@@ -526,6 +608,9 @@ impl<T: Real> Model<T> {
     /// elastic and dissipated energies (kinetic left at 0). Returns the
     /// energies and the number of cohesive points the kernel rejected.
     pub fn compute_forces(&mut self, energy: bool) -> (Energy, usize) {
+        if self.faces.is_some() {
+            return self.compute_forces_by_faces(energy);
+        }
         let (lambda, mu) = self.elastic.lame();
         let (lambda, mu) = (T::from_f64(lambda), T::from_f64(mu));
         let u = &self.u;
@@ -663,6 +748,108 @@ impl<T: Real> Model<T> {
         (total, rejected)
     }
 
+    /// [`Model::compute_forces`] by the face assembly
+    /// ([`crate::face_assembly`]): a first pass in parallel over the parts,
+    /// and a second one only if some face took the slow path.
+    fn compute_forces_by_faces(&mut self, energy: bool) -> (Energy, usize) {
+        let Some(faces) = self.faces.as_mut() else {
+            return (Energy::default(), 0);
+        };
+        let (lambda, mu) = self.elastic.lame();
+        let c = &mut self.cohesive;
+        let shared = Shared {
+            u: &self.u,
+            lambda: T::from_f64(lambda),
+            mu: T::from_f64(mu),
+            law: &self.law,
+            cohesive: CohesiveData {
+                nodes: &c.nodes,
+                x0: &c.x0,
+                weight: &c.weight,
+                strength: &c.strength,
+                limit2: &c.limit2,
+            },
+        };
+        let isa = faces.isa;
+        let nc = self.cross_cohesive;
+        let (state_own, state_cross) = c.state.split_at_mut(POINTS * nc);
+        let (elastic_own, elastic_cross) = c.elastic.split_at_mut(nc);
+        let (forces_own, forces_cross) = faces
+            .element_forces
+            .split_at_mut(face_assembly::ELEMENT_NODES * nc);
+        let mut own_rest: ElementRest<'_, T> = (state_own, elastic_own, forces_own);
+        let mut cross_rest: ElementRest<'_, T> = (state_cross, elastic_cross, forces_cross);
+        let mut force_rest: &mut [[T; 3]] = &mut self.force;
+        let mut slow_rest: &mut [u8] = &mut faces.slow;
+        let mut work = Vec::with_capacity(self.parts.len());
+        for part in &self.parts {
+            let blocks = part.tets.start / LANES..part.tets.end.div_ceil(LANES);
+            work.push(PartPass {
+                part,
+                blocks: &faces.blocks[blocks],
+                links: &faces.links[part.tets.clone()],
+                slow: split_front(&mut slow_rest, part.tets.len()),
+                force: split_front(&mut force_rest, part.nodes.len()),
+                own: element_share(&mut own_rest, &part.cohesive),
+                cross: element_share(&mut cross_rest, &part.cross_cohesive),
+            });
+        }
+        let parallel = self.parts.len() >= PARALLEL_PARTS;
+        let pass = |w: PartPass<'_, T>| face_assembly::first_pass(w, shared, energy, isa);
+        let results: Vec<PassResult> = if parallel {
+            work.into_par_iter().map(pass).collect()
+        } else {
+            work.into_iter().map(pass).collect()
+        };
+        let mut total = Energy::default();
+        let mut rejected = 0;
+        for r in &results {
+            total.tets += r.energy.tets;
+            total.cohesive += r.energy.cohesive;
+            total.dissipated += r.energy.dissipated;
+            rejected += r.rejected;
+        }
+        if results.iter().any(|r| r.slow_tets > 0) {
+            let mut force_rest: &mut [[T; 3]] = &mut self.force;
+            let mut blocks_rest: &mut [face_assembly::TetBlock<T>] = &mut faces.blocks;
+            let mut finish = Vec::with_capacity(self.parts.len());
+            for (part, r) in self.parts.iter().zip(&results) {
+                let blocks = split_front(&mut blocks_rest, part.tets.len().div_ceil(LANES));
+                let force = split_front(&mut force_rest, part.nodes.len());
+                if r.slow_tets > 0 {
+                    finish.push(PartFinish {
+                        part,
+                        blocks,
+                        links: &faces.links[part.tets.clone()],
+                        slow: &faces.slow[part.tets.clone()],
+                        force,
+                    });
+                }
+            }
+            let (element_forces, elastic, limit2) = (&faces.element_forces, &c.elastic, &c.limit2);
+            let second =
+                |w: PartFinish<'_, T>| face_assembly::second_pass(w, element_forces, elastic, limit2);
+            if parallel && finish.len() > 1 {
+                finish.into_par_iter().for_each(second);
+            } else {
+                finish.into_iter().for_each(second);
+            }
+        }
+        (total, rejected)
+    }
+
+    /// Boundary-condition flags of every node ([`bc`]).
+    pub fn bc(&self) -> &[u8] {
+        &self.bc
+    }
+
+    /// Changes the boundary-condition flags (`edit` gets one per node)
+    /// and rebuilds what [`Model::advance`] derives from them.
+    pub fn update_bc(&mut self, edit: impl FnOnce(&mut [u8])) {
+        edit(&mut self.bc);
+        self.constraints = Constraints::new(&self.bc, &self.inv_mass);
+    }
+
     /// Kinetic energy `sum m v^2 / 2` (N mm) at the last full step, with
     /// the velocity-Verlet full-step velocity `v(n+1) = v(n+1/2) - dt/2
     /// f(n+1)/m` for free components (the stored velocity is a half step
@@ -699,43 +886,46 @@ impl<T: Real> Model<T> {
     /// Central-difference update of every node with the assembled
     /// forces: `v += dt (-f/m)`, `u += dt v`; fixed components stay at
     /// zero and the top face moves with `v_top`. In f64 whatever `T`.
+    ///
+    /// Branch-free: the prescribed velocities are set first, and their
+    /// components have a zero inverse mass in the model's constraints, so
+    /// one loop over all components (vectorised by the compiler) leaves
+    /// them as set.
     pub fn advance(&mut self, dt: f64, v_top: f64) {
-        let force = &self.force;
-        let update = |(((u, v), (inv_m, flags)), f): NodeChunk<'_, T>| {
-            for ((((u, v), im), flag), f) in u.iter_mut().zip(v).zip(inv_m).zip(flags).zip(f) {
-                let f = f.map(T::to_f64);
-                if *flag == 0 {
-                    for d in 0..3 {
-                        v[d] -= dt * f[d] * im;
-                        u[d] += dt * v[d];
-                    }
-                    continue;
-                }
-                for d in 0..3 {
-                    if flag & (1 << d) != 0 {
-                        v[d] = 0.0;
-                    } else if d == 2 && flag & bc::DRIVE_Z != 0 {
-                        v[d] = v_top;
-                    } else {
-                        v[d] -= dt * f[d] * im;
-                    }
-                    u[d] += dt * v[d];
-                }
+        for [i, d] in &self.constraints.fixed {
+            self.v[*i as usize][*d as usize] = 0.0;
+        }
+        for i in &self.constraints.driven {
+            self.v[*i as usize][2] = v_top;
+        }
+        let update = |((u, v), (im, f)): NodeChunk<'_, T>| {
+            let (u, v) = (u.as_flattened_mut(), v.as_flattened_mut());
+            for (((u, v), im), f) in u.iter_mut().zip(v).zip(im.as_flattened()).zip(f.as_flattened()) {
+                *v -= dt * f.to_f64() * im;
+                *u += dt * *v;
             }
         };
         if self.parts.len() >= PARALLEL_PARTS {
             self.u
                 .par_chunks_mut(CHUNK)
                 .zip(self.v.par_chunks_mut(CHUNK))
-                .zip(self.inv_mass.par_chunks(CHUNK).zip(self.bc.par_chunks(CHUNK)))
-                .zip(force.par_chunks(CHUNK))
+                .zip(
+                    self.constraints
+                        .free_inv_mass
+                        .par_chunks(CHUNK)
+                        .zip(self.force.par_chunks(CHUNK)),
+                )
                 .for_each(update);
         } else {
             self.u
                 .chunks_mut(CHUNK)
                 .zip(self.v.chunks_mut(CHUNK))
-                .zip(self.inv_mass.chunks(CHUNK).zip(self.bc.chunks(CHUNK)))
-                .zip(force.chunks(CHUNK))
+                .zip(
+                    self.constraints
+                        .free_inv_mass
+                        .chunks(CHUNK)
+                        .zip(self.force.chunks(CHUNK)),
+                )
                 .for_each(update);
         }
     }
@@ -892,6 +1082,22 @@ struct PartWork<'a, T> {
     cross: (&'a mut [CohesiveState<T>], &'a mut [bool]),
 }
 
+/// The states, flags and slots of `range` split off the fronts of `rest`.
+fn element_share<'a, T>(
+    rest: &mut ElementRest<'a, T>,
+    range: &std::ops::Range<usize>,
+) -> ElementShare<'a, T> {
+    ElementShare {
+        range: range.clone(),
+        state: split_front(&mut rest.0, POINTS * range.len()),
+        elastic: split_front(&mut rest.1, range.len()),
+        forces: split_front(&mut rest.2, face_assembly::ELEMENT_NODES * range.len()),
+    }
+}
+
+/// What is left to split of the states, flags and slots of the elements.
+type ElementRest<'a, T> = (&'a mut [CohesiveState<T>], &'a mut [bool], &'a mut [[T; 3]]);
+
 /// Splits the first `n` items off `rest` (fewer if it is shorter).
 fn split_front<'a, X>(rest: &mut &'a mut [X], n: usize) -> &'a mut [X] {
     let n = n.min(rest.len());
@@ -900,10 +1106,10 @@ fn split_front<'a, X>(rest: &mut &'a mut [X], n: usize) -> &'a mut [X] {
     head
 }
 
-/// A chunk of the node arrays for the node update: (u, v), (1/m, flags), f.
+/// A chunk of the node arrays for the node update: (u, v), (free 1/m, f).
 type NodeChunk<'a, T> = (
-    ((&'a mut [[f64; 3]], &'a mut [[f64; 3]]), (&'a [f64], &'a [u8])),
-    &'a [[T; 3]],
+    (&'a mut [[f64; 3]], &'a mut [[f64; 3]]),
+    (&'a [[f64; 3]], &'a [[T; 3]]),
 );
 
 /// The read-only cohesive arrays of a model, to cut into work units.

@@ -8,6 +8,8 @@
 
 use hfdem_kernel::Real;
 
+use crate::lanes::Arith;
+
 use crate::Error;
 
 /// Isotropic linear elastic material (Table 1).
@@ -119,9 +121,9 @@ pub fn dot<T: Real>(a: [T; 3], b: [T; 3]) -> T {
 
 /// Small-strain tensor (Voigt order xx, yy, zz, yz, xz, xy; engineering
 /// shears halved, i.e. tensor components) of a tet from its corner
-/// displacements.
+/// displacements (one tet, or four in [`crate::lanes::Lanes`]).
 #[inline(always)]
-pub fn strain<T: Real>(geo: &TetGeometry<T>, u: &[[T; 3]; 4]) -> [T; 6] {
+pub fn strain<T: Arith>(geo: &TetGeometry<T>, u: &[[T; 3]; 4]) -> [T; 6] {
     // Displacement gradient h_ij = sum_a u_a,i g_a,j, written out.
     let g = &geo.grad;
     let h =
@@ -138,7 +140,7 @@ pub fn strain<T: Real>(geo: &TetGeometry<T>, u: &[[T; 3]; 4]) -> [T; 6] {
 
 /// Hooke's law: stress (MPa) from strain, same Voigt order.
 #[inline(always)]
-pub fn stress<T: Real>(lambda: T, mu: T, e: &[T; 6]) -> [T; 6] {
+pub fn stress<T: Arith>(lambda: T, mu: T, e: &[T; 6]) -> [T; 6] {
     let tr = lambda * (e[0] + e[1] + e[2]);
     let m2 = mu + mu;
     [
@@ -153,9 +155,10 @@ pub fn stress<T: Real>(lambda: T, mu: T, e: &[T; 6]) -> [T; 6] {
 
 /// Internal (resisting) nodal forces `f_a = V sigma grad N_a` (N) and the
 /// strain energy `V sigma:eps / 2` (N mm) of a tet, in the scalar type of
-/// its geometry.
+/// its geometry ([`Arith`]: a scalar, or four tets side by side in
+/// [`crate::lanes::Lanes`]).
 #[inline(always)]
-pub fn internal_force<T: Real>(geo: &TetGeometry<T>, lambda: T, mu: T, u: &[[T; 3]; 4]) -> ([[T; 3]; 4], T) {
+pub fn internal_force<T: Arith>(geo: &TetGeometry<T>, lambda: T, mu: T, u: &[[T; 3]; 4]) -> ([[T; 3]; 4], T) {
     let e = strain(geo, u);
     let s = stress(lambda, mu, &e);
     let v = geo.volume;

@@ -1,6 +1,9 @@
-//! Goal: the parallel-part assembly (own elements into part slices,
-//! elements crossing parts through slots gathered afterwards) gives the
-//! forces, energies and damage of a single-part model, to round-off.
+//! Goal: the parallel-part assembly of the element-by-element path (own
+//! elements into part slices, elements crossing parts through slots
+//! gathered afterwards; the path of meshes that are not fully split)
+//! gives the forces, energies and damage of a single-part model, to
+//! round-off. The face assembly is switched off in both models here;
+//! `solver_face_assembly.rs` checks it against this path.
 //!
 //! Geometry: the paper's specimen, Case 2 mesh (4 parts of about 870
 //! tets; 402 of the 6644 cohesive elements cross parts), every interior
@@ -42,6 +45,9 @@ fn parts_and_slots_match_one_part() {
         integration: scene.cohesive.integration,
     };
     let mut one = Model::with_part_tets(&cmesh, spec, usize::MAX).unwrap();
+    assert!(parts.faces.is_some() && one.faces.is_some());
+    parts.faces = None;
+    one.faces = None;
     assert_eq!(one.parts.len(), 1);
     assert_eq!(one.cross_cohesive, one.cohesive.len());
 

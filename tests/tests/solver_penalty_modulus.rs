@@ -65,12 +65,12 @@ fn apparent_modulus(region: Region, factor: f64) -> Measured {
     let n = model.x0.len();
     // Free dof mask: not fixed, not driven.
     let free: Vec<[bool; 3]> = model
-        .bc
+        .bc()
         .iter()
         .map(|f| [0, 1, 2].map(|k| f & (1 << k) == 0 && !(k == 2 && f & bc::DRIVE_Z != 0)))
         .collect();
     let prescribed: Vec<[f64; 3]> = model
-        .bc
+        .bc()
         .iter()
         .map(|f| [0.0, 0.0, if f & bc::DRIVE_Z != 0 { d } else { 0.0 }])
         .collect();

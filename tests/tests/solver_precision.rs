@@ -13,8 +13,8 @@
 //! Expected (tolerances in `tests/reference/solver_precision.json`), f32
 //! against f64, with what was measured (`cargo test -p hfdem-tests
 //! --release --test solver_precision -- --nocapture`):
-//! - strength within 1e-4 relative. Measured 1.1e-6 (425.2595 against
-//!   425.2591 MPa); at v0 = 10 mm/s, 7e-5 (421.990 against 421.960). The
+//! - strength within 1e-4 relative. Measured 1.9e-6 (425.2595 against
+//!   425.2603 MPa); at v0 = 10 mm/s, 7e-5 (421.990 against 421.960). The
 //!   f32 round-off (~1e-6 of a strain) moves the load at which each facet
 //!   reaches its onset, and so the peak, by that order.
 //! - strain at the peak within one CSV row (`sigma_0/E / 400`, 2.5e-3 of
@@ -22,12 +22,20 @@
 //! - fitted modulus within 1e-6 relative: the elastic response differs
 //!   only by the f32 round-off of each tet's strain and stress (about
 //!   1e-6, epsilon 6e-8 times the cancellation in `sum_a u_a grad N_a`),
-//!   which the least-squares fit averages. Measured 1.7e-8.
-//! - largest energy balance error below 1 % (the scene check), and within
-//!   1e-4 of the f64 one. Measured 0.1050 % against 0.1059 % (difference
-//!   9.4e-6); at v0 = 10 mm/s, 0.012 % against 0.008 %. With the
-//!   displacements stored in f32 as well, the difference at v0 = 10 mm/s
-//!   was 2.6e-3 (0.270 %): the hazard that keeps them in f64.
+//!   which the least-squares fit averages. Measured 4.2e-9.
+//! - largest energy balance error below 1 % (the scene check) in both.
+//!   Measured 0.106 % (f64) and 0.054 % (f32), both at the rows of the
+//!   fragmentation after the peak, where the run is chaotic: perturbing
+//!   v0 by 1e-8, 1e-7 and +-1e-6 relative in f64 (round-off of the f32
+//!   size) moves that largest error to 0.109, 0.104, 0.087 and 0.078 %
+//!   (`hfdem run --v0 100.0001`), so it is no measure of f32 round-off.
+//! - every row's balance error up to the peak within 1e-6 of the f64 one:
+//!   before the fragmentation the two runs follow the same path, and the
+//!   balance differs only by the f32 round-off of the energies. Measured
+//!   1.5e-7 (largest balance error to the peak 8.25e-5 in both). With the
+//!   displacements stored in f32 as well, the largest balance error at
+//!   v0 = 10 mm/s was 0.270 % against 0.008 %: the hazard that keeps them
+//!   in f64.
 //! - the final strain equal to `v0 t / Lz` within 1e-9 relative in both:
 //!   no drift of the driven face (f64 accumulation of `dt v0`). Stored in
 //!   f32, each step's increment `dt v0` (1.2e-7 mm here) would be rounded
@@ -35,9 +43,10 @@
 //!   the same way every step.
 //! - failed facets within 1 (a facet at the edge of failing when the run
 //!   stops can flip); dissipated energy within 2e-3 relative. Measured:
-//!   26 and 26 failed; dissipation 1.8e-4 apart (at v0 = 10 mm/s, 2.6e-3,
+//!   26 and 26 failed; dissipation 3.9e-4 apart (at v0 = 10 mm/s, 2.6e-3,
 //!   so this bound holds only for this scene).
-//! - memory per tet lower in f32. Measured 696 against 967 bytes.
+//! - memory per tet lower in f32. Measured 1109 against 1613 bytes
+//!   (with the face assembly's tables, `hfdem::face_assembly`).
 
 use hfdem::run::{Quiet, RunResult, run};
 use hfdem::scene::{Precision, Scene};
@@ -47,7 +56,7 @@ struct Reference {
     velocity: f64,
     strength_rel: f64,
     modulus_rel: f64,
-    balance_abs: f64,
+    balance_abs_to_peak: f64,
     max_balance_error: f64,
     top_drift_rel: f64,
     failed_abs: usize,
@@ -67,6 +76,30 @@ fn top_drift(r: &RunResult, v0: f64) -> f64 {
     let last = r.rows.last().unwrap();
     let expected = v0 * last.time / r.summary.size[2];
     (last.strain - expected).abs() / expected
+}
+
+/// Largest `|balance error f64 - balance error f32|` over the rows up to
+/// the f64 run's peak stress (same rows in both: the output steps are the
+/// same until the stop).
+fn balance_gap_to_peak(d: &RunResult, s: &RunResult) -> f64 {
+    let peak = d
+        .rows
+        .iter()
+        .enumerate()
+        .max_by(|x, y| x.1.stress.total_cmp(&y.1.stress))
+        .map(|(i, _)| i)
+        .unwrap();
+    let mut gap = 0.0f64;
+    let mut compared = 0;
+    for (x, y) in d.rows[..=peak].iter().zip(&s.rows) {
+        assert_eq!(x.step, y.step, "rows of the two runs at different steps");
+        if let (Some(ex), Some(ey)) = (x.energy, y.energy) {
+            gap = gap.max((ex.balance_error - ey.balance_error).abs());
+            compared += 1;
+        }
+    }
+    assert!(compared > peak / 2, "energies at {compared} of {} rows", peak + 1);
+    gap
 }
 
 #[test]
@@ -124,9 +157,12 @@ fn f32_matches_f64_on_the_fast_default_scene() {
     );
     assert!(rel(modulus.0, modulus.1) <= r.modulus_rel, "modulus");
     assert!(b.max_balance_error < r.max_balance_error, "f32 balance");
+    assert!(a.max_balance_error < r.max_balance_error, "f64 balance");
+    let balance_to_peak = balance_gap_to_peak(&d, &s);
+    println!("largest balance difference to the peak {balance_to_peak:.2e}");
     assert!(
-        (a.max_balance_error - b.max_balance_error).abs() <= r.balance_abs,
-        "balance against f64"
+        balance_to_peak <= r.balance_abs_to_peak,
+        "balance against f64 to the peak"
     );
     assert!(
         drift.0 <= r.top_drift_rel && drift.1 <= r.top_drift_rel,

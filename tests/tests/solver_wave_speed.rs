@@ -51,9 +51,11 @@ fn arrival(lateral_fixed: bool) -> Arrival {
     };
     let mut model = Model::new(&cmesh, spec).unwrap();
     if lateral_fixed {
-        for f in &mut model.bc {
-            *f |= bc::FIX_X | bc::FIX_Y;
-        }
+        model.update_bc(|flags| {
+            for f in flags {
+                *f |= bc::FIX_X | bc::FIX_Y;
+            }
+        });
     }
     let (omega2, _) = model.omega2_power(5000, 1e-9);
     let dt = 0.9 * 2.0 / omega2.sqrt();

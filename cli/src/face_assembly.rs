@@ -1,0 +1,619 @@
+//! Owner-computes assembly of a fully split mesh, four tets at a time.
+//!
+//! When every facet is cohesive (the paper's model), each tet has its own
+//! four nodes (tet `t` has nodes `4t .. 4t + 4`), and a node's force is
+//! its tet's internal force plus what the cohesive elements on the tet's
+//! faces pull. Each tet computes both for its own nodes and writes them
+//! once: no scatter, no zeroing, nothing shared between parts, and the
+//! parallel parts need no slots for the elements crossing them.
+//!
+//! Elastic fast path, per face: a cohesive element whose points are
+//! undamaged and whose pair jumps `d_k = u_B,k - u_A,k` are all shorter
+//! than its smallest possible onset opening is linear (Eq. 1 below
+//! onset, with K1 = K2 = K): its force on the corner facing node `p` is
+//! `-w K (u_p - u_own)` (w = area/3, nodal rule), which each side
+//! computes for itself. Both sides compute the same jumps (negated
+//! exactly), so they always agree on whether the fast path holds.
+//!
+//! Any other element (damaged, near onset) is computed once, by the
+//! tet whose part owns it (the part [`crate::explicit`] gives it), with
+//! the kernel's Eqs. (2)-(6) through [`cohesive::forces`]: its six node
+//! forces go to per-element slots, and a second pass, run only when some
+//! face needed it, adds each side's three to its nodes and refreshes the
+//! faces' fast-path limits. Every node's force is summed in the same
+//! order (tet, faces 0..3, then the slot faces in face order) on any
+//! number of threads.
+//!
+//! The tets are taken four at a time in [`Lanes`] ([`TetBlock`] holds
+//! their geometry and faces lane by lane); the arithmetic of each lane is
+//! the scalar formula's, so the SSE2 and the AVX2 builds of the loop
+//! ([`Isa`]) give bitwise the same forces.
+
+use hfdem_kernel::{CohesiveLaw, CohesiveState, Real};
+
+use crate::cohesive::{self, Cohesive, CohesiveChunk, POINTS, SlotForces};
+use crate::explicit::{Energy, Part};
+use crate::lanes::{Arith, Isa, LANES, Lanes};
+use crate::scene::Integration;
+use crate::solid::{self, TetGeometry};
+
+/// Corners of face `f` of a tet: the three other than `f`, increasing.
+pub const FACE: [[usize; 3]; 4] = [[1, 2, 3], [0, 2, 3], [0, 1, 3], [0, 1, 2]];
+
+/// No cohesive element on the face (a face of the specimen's surface).
+pub const NONE: u32 = u32::MAX;
+
+/// Node forces of a cohesive element in its slots: `a0 a1 a2 b0 b1 b2`.
+pub const ELEMENT_NODES: usize = 6;
+
+/// Four consecutive tets, lane `l` = tet `4 b + l` of block `b`.
+#[derive(Debug, Clone, Copy)]
+pub struct TetBlock<T> {
+    /// Shape-function gradients and volumes (padding lanes: zero).
+    pub geo: TetGeometry<Lanes<T>>,
+    /// `partner[f][j]`: the node across face `f` from corner `FACE[f][j]`
+    /// (the corner itself on a surface face).
+    pub partner: [[[u32; LANES]; 3]; 4],
+    /// `w K` of face `f`'s element (N/mm; 0 on a surface face).
+    pub stiffness: [Lanes<T>; 4],
+    /// The element's squared fast-path limit while it is elastic, -1 when
+    /// it is not (never fast), +inf on a surface face (mm^2).
+    pub limit2: [Lanes<T>; 4],
+    /// `w K / 2` where this tet owns the element (its energy is counted
+    /// here), else 0.
+    pub energy_stiffness: [Lanes<T>; 4],
+}
+
+/// What the slow path needs of a tet's faces.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct FaceLinks {
+    /// Cohesive element of each face, or [`NONE`].
+    pub element: [u32; 4],
+    /// `pick[f][j]`: corner `FACE[f][j]`'s slot among its element's six.
+    pub pick: [[u8; 3]; 4],
+    /// Bit `f`: this tet computes face `f`'s element when it is slow.
+    pub owner: u8,
+}
+
+/// The face assembly of a model (see the module documentation).
+#[derive(Debug, Clone)]
+pub struct Faces<T> {
+    /// Tets in blocks of [`LANES`].
+    pub blocks: Vec<TetBlock<T>>,
+    /// Per tet.
+    pub links: Vec<FaceLinks>,
+    /// Per tet, bit `f`: face `f` took the slow path in the last evaluation.
+    pub slow: Vec<u8>,
+    /// Node forces of the slow elements, [`ELEMENT_NODES`] per element.
+    pub element_forces: Vec<[T; 3]>,
+    /// Instruction set of the block loop.
+    pub isa: Isa,
+}
+
+impl<T: Real> Faces<T> {
+    /// The face assembly of a model, if it applies: every tet has its own
+    /// four nodes in order, the parts start at multiples of [`LANES`]
+    /// tets, the facet rule is nodal and K1 = K2; `None` otherwise (the
+    /// model then assembles element by element).
+    pub fn build(
+        tets: &[[u32; 4]],
+        geo: &[TetGeometry<T>],
+        parts: &[Part],
+        cohesive: &Cohesive<T>,
+        law: &CohesiveLaw<T>,
+    ) -> Option<Self> {
+        let p = law.params();
+        let split = tets
+            .iter()
+            .enumerate()
+            .all(|(t, n)| *n == [0, 1, 2, 3].map(|a| (4 * t + a) as u32));
+        if !split
+            || cohesive.integration != Integration::Nodal
+            || p.normal_stiffness != p.shear_stiffness
+            || parts.iter().any(|q| q.tets.start % LANES != 0)
+        {
+            return None;
+        }
+        let k = p.normal_stiffness;
+        let n = tets.len();
+        let mut part_of = vec![0u32; n];
+        for (q, part) in parts.iter().enumerate() {
+            part_of[part.tets.clone()].fill(q as u32);
+        }
+        let infinity = T::from_f64(f64::INFINITY);
+        let zero = Lanes::splat(T::ZERO);
+        let mut blocks: Vec<TetBlock<T>> = (0..n.div_ceil(LANES))
+            .map(|b| {
+                let mut blk = TetBlock {
+                    geo: TetGeometry {
+                        grad: [[zero; 3]; 4],
+                        volume: zero,
+                    },
+                    partner: [[[0; LANES]; 3]; 4],
+                    stiffness: [zero; 4],
+                    limit2: [Lanes::splat(infinity); 4],
+                    energy_stiffness: [zero; 4],
+                };
+                for l in 0..LANES {
+                    let t = LANES * b + l;
+                    let Some(g) = geo.get(t) else { continue };
+                    for a in 0..4 {
+                        for i in 0..3 {
+                            blk.geo.grad[a][i].0[l] = g.grad[a][i];
+                        }
+                    }
+                    blk.geo.volume.0[l] = g.volume;
+                    for (f, corners) in FACE.iter().enumerate() {
+                        for (j, c) in corners.iter().enumerate() {
+                            blk.partner[f][j][l] = (4 * t + c) as u32;
+                        }
+                    }
+                }
+                blk
+            })
+            .collect();
+        let mut links = vec![
+            FaceLinks {
+                element: [NONE; 4],
+                pick: [[0; 3]; 4],
+                owner: 0,
+            };
+            n
+        ];
+        for (e, nodes) in cohesive.nodes.iter().enumerate() {
+            let side = |s: usize| {
+                let own = [nodes[3 * s], nodes[3 * s + 1], nodes[3 * s + 2]];
+                let t = own[0] as usize / 4;
+                let corners = own.map(|v| v as usize % 4);
+                let same = own.iter().all(|v| *v as usize / 4 == t);
+                let distinct =
+                    corners[0] != corners[1] && corners[1] != corners[2] && corners[0] != corners[2];
+                (same && distinct && t < n).then(|| (t, 6 - corners.iter().sum::<usize>(), corners))
+            };
+            let (Some(a), Some(b)) = (side(0), side(1)) else {
+                return None;
+            };
+            if a.0 == b.0 {
+                return None;
+            }
+            let a_owns = part_of[a.0] <= part_of[b.0];
+            let w = cohesive.weight[e];
+            let elastic = cohesive.elastic[e];
+            for (s, (t, f, corners)) in [a, b].into_iter().enumerate() {
+                let link = &mut links[t];
+                if link.element[f] != NONE {
+                    return None;
+                }
+                link.element[f] = e as u32;
+                let owner = a_owns == (s == 0);
+                link.owner |= u8::from(owner) << f;
+                let (blk, l) = (&mut blocks[t / LANES], t % LANES);
+                for (pair, c) in corners.iter().enumerate() {
+                    let j = FACE[f].iter().position(|x| x == c)?;
+                    blk.partner[f][j][l] = nodes[3 * (1 - s) + pair];
+                    link.pick[f][j] = (3 * s + pair) as u8;
+                }
+                blk.stiffness[f].0[l] = w * k;
+                blk.limit2[f].0[l] = if elastic { cohesive.limit2[e] } else { -T::ONE };
+                blk.energy_stiffness[f].0[l] = if owner { T::HALF * w * k } else { T::ZERO };
+            }
+        }
+        Some(Faces {
+            blocks,
+            links,
+            slow: vec![0; n],
+            element_forces: vec![[T::ZERO; 3]; ELEMENT_NODES * cohesive.len()],
+            isa: Isa::detect(),
+        })
+    }
+
+    /// Bytes held.
+    pub fn memory_bytes(&self) -> usize {
+        core::mem::size_of_val(self.blocks.as_slice())
+            + core::mem::size_of_val(self.links.as_slice())
+            + core::mem::size_of_val(self.slow.as_slice())
+            + core::mem::size_of_val(self.element_forces.as_slice())
+    }
+}
+
+/// One part's share of the first pass.
+#[derive(Debug)]
+pub struct PartPass<'a, T> {
+    /// The part.
+    pub part: &'a Part,
+    /// Its blocks.
+    pub blocks: &'a [TetBlock<T>],
+    /// Its tets' links.
+    pub links: &'a [FaceLinks],
+    /// Its tets' slow-face bits (written).
+    pub slow: &'a mut [u8],
+    /// Its nodes' forces (written).
+    pub force: &'a mut [[T; 3]],
+    /// States, elastic flags and slots of its own elements, then of the
+    /// crossing elements it computes.
+    pub own: ElementShare<'a, T>,
+    /// See `own`.
+    pub cross: ElementShare<'a, T>,
+}
+
+/// A part's range of cohesive elements, mutable.
+#[derive(Debug)]
+pub struct ElementShare<'a, T> {
+    /// Elements (model order).
+    pub range: core::ops::Range<usize>,
+    /// Point states.
+    pub state: &'a mut [CohesiveState<T>],
+    /// Elastic flags.
+    pub elastic: &'a mut [bool],
+    /// Node-force slots.
+    pub forces: &'a mut [[T; 3]],
+}
+
+/// What the first pass reads of the whole model.
+#[derive(Debug, Clone, Copy)]
+pub struct Shared<'a, T> {
+    /// Node displacements.
+    pub u: &'a [[f64; 3]],
+    /// Lamé constants.
+    pub lambda: T,
+    /// See `lambda`.
+    pub mu: T,
+    /// Point law.
+    pub law: &'a CohesiveLaw<T>,
+    /// Cohesive element data.
+    pub cohesive: CohesiveData<'a, T>,
+}
+
+/// The read-only cohesive arrays.
+#[derive(Debug, Clone, Copy)]
+pub struct CohesiveData<'a, T> {
+    /// Node ids.
+    pub nodes: &'a [[u32; 6]],
+    /// Reference positions.
+    pub x0: &'a [[[T; 3]; 3]],
+    /// Point weights.
+    pub weight: &'a [T],
+    /// Point strengths.
+    pub strength: &'a [T],
+    /// Fast-path limits.
+    pub limit2: &'a [T],
+}
+
+/// Result of a part's first pass.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct PassResult {
+    /// Energies (when asked for).
+    pub energy: Energy,
+    /// Points the kernel rejected.
+    pub rejected: usize,
+    /// Tets with a slow face.
+    pub slow_tets: usize,
+}
+
+/// First pass over one part: every tet's and face's fast-path force on
+/// its own nodes, and the slow elements it owns into their slots.
+pub fn first_pass<T: Real>(w: PartPass<'_, T>, s: Shared<'_, T>, energy: bool, isa: Isa) -> PassResult {
+    #[cfg(target_arch = "x86_64")]
+    if isa == Isa::Avx2 && Isa::Avx2.available() {
+        // SAFETY: the CPU has AVX2 (checked just above).
+        return unsafe {
+            if energy {
+                first_pass_avx2::<T, true>(w, s)
+            } else {
+                first_pass_avx2::<T, false>(w, s)
+            }
+        };
+    }
+    let _ = isa;
+    if energy {
+        first_pass_body::<T, true>(w, s)
+    } else {
+        first_pass_body::<T, false>(w, s)
+    }
+}
+
+/// [`first_pass_body`] compiled for AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn first_pass_avx2<T: Real, const ENERGY: bool>(w: PartPass<'_, T>, s: Shared<'_, T>) -> PassResult {
+    first_pass_body::<T, ENERGY>(w, s)
+}
+
+/// The first pass (see [`first_pass`]).
+#[inline(always)]
+fn first_pass_body<T: Real, const ENERGY: bool>(mut w: PartPass<'_, T>, s: Shared<'_, T>) -> PassResult {
+    let u = s.u;
+    let n_tets = w.part.tets.len();
+    let node0 = 4 * w.part.tets.start;
+    let (lambda, mu) = (Lanes::splat(s.lambda), Lanes::splat(s.mu));
+    let mut out = PassResult::default();
+    // Every partner index is below u.len() (so the block loop reads `u`
+    // unchecked); always true for a model built by [`Faces::build`], and
+    // a model whose `u` was cut short gets non-finite forces instead.
+    let max_partner = w
+        .blocks
+        .iter()
+        .flat_map(|b| b.partner.as_flattened().as_flattened())
+        .fold(0, |m, p| m.max(*p));
+    if max_partner as usize >= u.len() {
+        w.force.fill([T::from_f64(f64::NAN); 3]);
+        return out;
+    }
+    let mut padded = [[0.0f64; 3]; 4 * LANES];
+    for (b, blk) in w.blocks.iter().enumerate() {
+        let first = LANES * b;
+        let count = (n_tets - first.min(n_tets)).min(LANES);
+        // Own corner displacements: lane l, corner a is node 4 (first + l) + a
+        // of the part (padding lanes: 0).
+        let start = (node0 + 4 * first).min(u.len());
+        let own: &[[f64; 3]; 4 * LANES] = match u[start..].first_chunk() {
+            Some(own) if count == LANES => own,
+            _ => {
+                for (x, y) in padded.iter_mut().zip(&u[start..]).take(4 * count) {
+                    *x = *y;
+                }
+                &padded
+            }
+        };
+        let forces = block_forces::<T, ENERGY>(blk, own, u, lambda, mu);
+        let slow = forces.slow();
+        let BlockForces {
+            f,
+            tet_energy,
+            face_energy,
+            ..
+        } = forces;
+        let local = 4 * first;
+        // The forces stored lane by lane first: whole vectors, which is
+        // what makes the compiler vectorise the arithmetic across lanes
+        // (it vectorises from the stores back), then transposed to nodes.
+        let mut lanes = [[[T::ZERO; LANES]; 3]; 4];
+        for (x, fa) in lanes.iter_mut().zip(&f) {
+            for (y, v) in x.iter_mut().zip(fa) {
+                *y = v.0;
+            }
+        }
+        let lanes = core::hint::black_box(&lanes);
+        let store = |out: &mut [[T; 3]; 4 * LANES]| {
+            for l in 0..LANES {
+                for (a, fa) in lanes.iter().enumerate() {
+                    out[4 * l + a] = [fa[0][l], fa[1][l], fa[2][l]];
+                }
+            }
+        };
+        match w.force.get_mut(local..).and_then(|f| f.first_chunk_mut()) {
+            Some(out) if count == LANES => store(out),
+            _ => {
+                let mut out = [[T::ZERO; 3]; 4 * LANES];
+                store(&mut out);
+                for (x, y) in w.force.iter_mut().skip(local).zip(&out).take(4 * count) {
+                    *x = *y;
+                }
+            }
+        }
+        if ENERGY {
+            out.energy.tets += tet_energy.sum_f64(count);
+            out.energy.cohesive += face_energy.sum_f64(count);
+        }
+        for (l, bits) in slow.iter().enumerate().take(count) {
+            let t = first + l;
+            if let Some(x) = w.slow.get_mut(t) {
+                *x = *bits;
+            }
+            if *bits == 0 {
+                continue;
+            }
+            out.slow_tets += 1;
+            let Some(link) = w.links.get(t) else { continue };
+            for face in 0..4 {
+                if bits & link.owner & (1 << face) != 0 {
+                    slow_element(&mut w, &s, link.element[face] as usize, ENERGY, &mut out);
+                }
+            }
+        }
+    }
+    out
+}
+
+/// What [`block_forces`] returns.
+struct BlockForces<T> {
+    /// Forces on the four corners, per component.
+    f: [[Lanes<T>; 3]; 4],
+    /// Strain energies (with `ENERGY`).
+    tet_energy: Lanes<T>,
+    /// Energies of the fast faces whose elements the tets own (with `ENERGY`).
+    face_energy: Lanes<T>,
+    /// Per face, 1 in the lanes where it took the fast path, else 0.
+    fast: [Lanes<T>; 4],
+}
+
+impl<T: Real> BlockForces<T> {
+    /// Per lane, bit `f`: face `f` needs the slow path.
+    #[inline(always)]
+    fn slow(&self) -> [u8; LANES] {
+        let all = self.fast[0] * self.fast[1] * self.fast[2] * self.fast[3];
+        let mut bits = [0; LANES];
+        if all.0.iter().all(|v| *v == T::ONE) {
+            return bits;
+        }
+        for (face, fast) in self.fast.iter().enumerate() {
+            for (b, v) in bits.iter_mut().zip(fast.0) {
+                *b |= u8::from(v != T::ONE) << face;
+            }
+        }
+        bits
+    }
+}
+
+/// The four tets of `blk` with own corner displacements `own` (node
+/// `4 l + a` is corner `a` of lane `l`): the internal force of each tet
+/// (`f_a = V sigma grad N_a`) plus Eq. (1) of the fast faces.
+#[inline(always)]
+fn block_forces<T: Real, const ENERGY: bool>(
+    blk: &TetBlock<T>,
+    own: &[[f64; 3]; 4 * LANES],
+    u: &[[f64; 3]],
+    lambda: Lanes<T>,
+    mu: Lanes<T>,
+) -> BlockForces<T> {
+    let mut ua = [[Lanes::ZERO; 3]; 4];
+    for (a, ua) in ua.iter_mut().enumerate() {
+        for (i, x) in ua.iter_mut().enumerate() {
+            *x = Lanes([
+                T::from_f64(own[a][i]),
+                T::from_f64(own[4 + a][i]),
+                T::from_f64(own[8 + a][i]),
+                T::from_f64(own[12 + a][i]),
+            ]);
+        }
+    }
+    let (f, tet_energy) = solid::internal_force(&blk.geo, lambda, mu, &ua);
+    let mut out = BlockForces {
+        f,
+        tet_energy,
+        face_energy: Lanes::ZERO,
+        fast: [Lanes::ZERO; 4],
+    };
+    face::<T, 0, ENERGY>(blk, own, u, &mut out);
+    face::<T, 1, ENERGY>(blk, own, u, &mut out);
+    face::<T, 2, ENERGY>(blk, own, u, &mut out);
+    face::<T, 3, ENERGY>(blk, own, u, &mut out);
+    out
+}
+
+/// Face `F` of the four tets (every partner index below `u.len()`, which
+/// the caller checks): Eq. (1) below onset, `f_own -= w K (u_p -
+/// u_own)` for each corner and its partner `p`, where the element is on
+/// the fast path; the others are marked slow.
+#[inline(always)]
+fn face<T: Real, const F: usize, const ENERGY: bool>(
+    blk: &TetBlock<T>,
+    own: &[[f64; 3]; 4 * LANES],
+    u: &[[f64; 3]],
+    out: &mut BlockForces<T>,
+) {
+    let corners = FACE[F];
+    let mut d = [[Lanes::ZERO; 3]; 3];
+    for (j, dj) in d.iter_mut().enumerate() {
+        // SAFETY: every partner index of the block is below `u.len()`
+        // (checked for the whole part at the start of the pass).
+        let up = blk.partner[F][j].map(|p| unsafe { *u.get_unchecked(p as usize) });
+        // The jump in f64, then rounded to T (as the element path does:
+        // in f32, rounding u first would lose the jump to cancellation).
+        let c = corners[j];
+        for (i, dji) in dj.iter_mut().enumerate() {
+            *dji = Lanes([
+                T::from_f64(up[0][i] - own[c][i]),
+                T::from_f64(up[1][i] - own[4 + c][i]),
+                T::from_f64(up[2][i] - own[8 + c][i]),
+                T::from_f64(up[3][i] - own[12 + c][i]),
+            ]);
+        }
+    }
+    let d2 = [
+        d[0][0] * d[0][0] + d[0][1] * d[0][1] + d[0][2] * d[0][2],
+        d[1][0] * d[1][0] + d[1][1] * d[1][1] + d[1][2] * d[1][2],
+        d[2][0] * d[2][0] + d[2][1] * d[2][1] + d[2][2] * d[2][2],
+    ];
+    // 1 on the fast path, 0 where the element needs the kernel.
+    let fast = d2[0].max(d2[1]).max(d2[2]).lt_one(blk.limit2[F]);
+    let k = blk.stiffness[F] * fast;
+    for (j, dj) in d.iter().enumerate() {
+        let fc = &mut out.f[corners[j]];
+        for i in 0..3 {
+            fc[i] = fc[i] - k * dj[i];
+        }
+    }
+    if ENERGY {
+        out.face_energy = out.face_energy + blk.energy_stiffness[F] * fast * (d2[0] + d2[1] + d2[2]);
+    }
+    out.fast[F] = fast;
+}
+
+/// Element `e` (owned by the part of `w`) through the kernel, into its
+/// slots.
+fn slow_element<T: Real>(
+    w: &mut PartPass<'_, T>,
+    s: &Shared<'_, T>,
+    e: usize,
+    energy: bool,
+    out: &mut PassResult,
+) {
+    let share = if w.own.range.contains(&e) {
+        &mut w.own
+    } else if w.cross.range.contains(&e) {
+        &mut w.cross
+    } else {
+        return;
+    };
+    let k = e - share.range.start;
+    let c = &s.cohesive;
+    let (Some(state), Some(elastic), Some(forces)) = (
+        share.state.get_mut(POINTS * k..POINTS * (k + 1)),
+        share.elastic.get_mut(k..k + 1),
+        share.forces.get_mut(ELEMENT_NODES * k..ELEMENT_NODES * (k + 1)),
+    ) else {
+        return;
+    };
+    let chunk = CohesiveChunk {
+        nodes: &c.nodes[e..e + 1],
+        x0: &c.x0[e..e + 1],
+        weight: &c.weight[e..e + 1],
+        strength: &c.strength[POINTS * e..POINTS * (e + 1)],
+        state,
+        elastic,
+        limit2: &c.limit2[e..e + 1],
+        integration: Integration::Nodal,
+    };
+    let (en, counts) = cohesive::forces(s.law, chunk, s.u, SlotForces { f: forces }, energy);
+    out.energy.cohesive += en.elastic;
+    out.energy.dissipated += en.dissipated;
+    out.rejected += counts.rejected;
+}
+
+/// One part's share of the second pass.
+#[derive(Debug)]
+pub struct PartFinish<'a, T> {
+    /// The part.
+    pub part: &'a Part,
+    /// Its blocks (fast-path limits refreshed).
+    pub blocks: &'a mut [TetBlock<T>],
+    /// Its tets' links.
+    pub links: &'a [FaceLinks],
+    /// Its tets' slow-face bits.
+    pub slow: &'a [u8],
+    /// Its nodes' forces.
+    pub force: &'a mut [[T; 3]],
+}
+
+/// Second pass over one part: the slots of its slow faces added to their
+/// corners, and their fast-path limits refreshed from the elements'
+/// elastic flags.
+pub fn second_pass<T: Real>(w: PartFinish<'_, T>, element_forces: &[[T; 3]], elastic: &[bool], limit2: &[T]) {
+    for (t, (bits, link)) in w.slow.iter().zip(w.links).enumerate() {
+        if *bits == 0 {
+            continue;
+        }
+        for (face, (corners, (element, pick))) in
+            FACE.iter().zip(link.element.iter().zip(&link.pick)).enumerate()
+        {
+            let e = *element as usize;
+            if bits & (1 << face) == 0 || *element == NONE {
+                continue;
+            }
+            for (j, c) in corners.iter().enumerate() {
+                let slot = element_forces.get(ELEMENT_NODES * e + pick[j] as usize);
+                if let (Some(f), Some(s)) = (w.force.get_mut(4 * t + c), slot) {
+                    f[0] += s[0];
+                    f[1] += s[1];
+                    f[2] += s[2];
+                }
+            }
+            if let (Some(blk), Some(el), Some(l2)) =
+                (w.blocks.get_mut(t / LANES), elastic.get(e), limit2.get(e))
+            {
+                blk.limit2[face].0[t % LANES] = if *el { *l2 } else { -T::ONE };
+            }
+        }
+    }
+}

@@ -1,0 +1,144 @@
+//! Goal: the face assembly (each tet computes its own nodes' forces: its
+//! internal force plus the fast-path pull of the cohesive elements on its
+//! faces, the other elements once by their owner through slots) gives
+//! the forces, energies and damage of the element-by-element assembly,
+//! to round-off, through every branch of the cohesive law; and its SSE2
+//! and AVX2 block loops give bitwise the same result.
+//!
+//! Geometry: the paper's specimen, Case 2 mesh (3478 tets in 4 parts,
+//! 6644 cohesive elements, every interior facet), seed 1; f64 and f32.
+//!
+//! Loading: the same random node displacements in both models, scaled
+//! through 0.01 ... 2 x the mode I failure opening 2 G1c / sigma_0 (from
+//! elastic through softening to failed, so the fast path, the slow path
+//! and the refresh of the fast-path limits all run), then back to 0.01
+//! (failed elements stay on the slow path).
+//!
+//! Expected: node forces equal to 1e-12 of the largest in f64 (4e-6 in
+//! f32: the two paths round the jumps differently), energies to 1e-12
+//! (f32: 1e-5) relative, the same damage in every element; SSE2 against
+//! AVX2: bitwise equal forces. A face given the wrong partner, sign or
+//! stiffness fails the comparison by O(1).
+
+use hfdem::explicit::Model;
+use hfdem::insertion::insert;
+use hfdem::lanes::Isa;
+use hfdem::run::{build_model, scene_mesh};
+use hfdem::scene::Scene;
+use hfdem_kernel::Real;
+
+fn field(n: usize) -> Vec<[f64; 3]> {
+    let mut state = 0x9e37_79b9_7f4a_7c15u64;
+    let mut unit = || {
+        state = state
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        (state >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+    };
+    (0..n).map(|_| [unit(), unit(), unit()]).collect()
+}
+
+fn compare<T: Real>(faces: &mut Model<T>, tol_force: f64, tol_energy: f64) {
+    let mut elements = faces.clone();
+    elements.faces = None;
+    let scene = Scene::default();
+    let failure = 2.0 * scene.cohesive.normal_toughness / scene.cohesive.normal_strength;
+    let r = field(faces.x0.len());
+    let mut failed = 0;
+    for scale in [0.01, 0.05, 0.2, 0.5, 1.0, 2.0, 0.01] {
+        for m in [&mut *faces, &mut elements] {
+            for (ui, r) in m.u.iter_mut().zip(&r) {
+                *ui = r.map(|c| c * scale * failure);
+            }
+        }
+        let (ea, ra) = faces.compute_forces(true);
+        let (eb, rb) = elements.compute_forces(true);
+        assert_eq!(ra, rb);
+        let fmax = elements
+            .force
+            .iter()
+            .flatten()
+            .fold(0.0f64, |a, b| a.max(b.to_f64().abs()));
+        for (i, (a, b)) in faces.force.iter().zip(&elements.force).enumerate() {
+            for d in 0..3 {
+                let (a, b) = (a[d].to_f64(), b[d].to_f64());
+                assert!(
+                    (a - b).abs() <= tol_force * fmax,
+                    "scale {scale}: node {i} component {d}: {a} against {b} (largest {fmax})"
+                );
+            }
+        }
+        for (x, y, name) in [
+            (ea.tets, eb.tets, "tets"),
+            (ea.cohesive, eb.cohesive, "cohesive"),
+            (ea.dissipated, eb.dissipated, "dissipated"),
+        ] {
+            assert!(
+                (x - y).abs() <= tol_energy * y.abs().max(1e-300),
+                "scale {scale}: {name} {x} against {y}"
+            );
+        }
+        for e in 0..elements.cohesive.len() {
+            assert_eq!(
+                faces.cohesive.damage(e),
+                elements.cohesive.damage(e),
+                "scale {scale}: element {e}"
+            );
+        }
+        failed = (0..faces.cohesive.len())
+            .filter(|e| faces.cohesive.failed(*e))
+            .count();
+    }
+    assert!(failed > 1000, "{failed} failed");
+}
+
+fn case2() -> Model {
+    let mut scene = Scene::default();
+    scene.mesh.case = 2;
+    let cmesh = insert(&scene_mesh(&scene).unwrap(), &scene.cohesive.region).unwrap();
+    let (model, _, _) = build_model(&scene, &cmesh).unwrap();
+    assert!(model.faces.is_some(), "a fully split mesh gets the face assembly");
+    assert!(model.parts.len() >= 3, "{} parts", model.parts.len());
+    model
+}
+
+#[test]
+fn faces_match_elements_f64() {
+    compare(&mut case2(), 1e-12, 1e-12);
+}
+
+#[test]
+fn faces_match_elements_f32() {
+    compare(&mut case2().cast::<f32>().unwrap(), 1e-6, 1e-6);
+}
+
+#[test]
+fn sse2_and_avx2_loops_agree_bitwise() {
+    if !Isa::Avx2.available() {
+        eprintln!("no AVX2 on this CPU: only the baseline loop runs");
+        return;
+    }
+    let mut base = case2();
+    let r = field(base.x0.len());
+    let scene = Scene::default();
+    let failure = 2.0 * scene.cohesive.normal_toughness / scene.cohesive.normal_strength;
+    for (ui, r) in base.u.iter_mut().zip(&r) {
+        *ui = r.map(|c| c * 0.3 * failure);
+    }
+    let mut avx = base.clone();
+    base.faces.as_mut().unwrap().isa = Isa::Baseline;
+    avx.faces.as_mut().unwrap().isa = Isa::Avx2;
+    for _ in 0..3 {
+        let (ea, _) = base.compute_forces(true);
+        let (eb, _) = avx.compute_forces(true);
+        assert_eq!(ea, eb);
+        assert!(
+            base.force
+                .iter()
+                .zip(&avx.force)
+                .all(|(a, b)| a.map(f64::to_bits) == b.map(f64::to_bits))
+        );
+        base.advance(1e-9, 1.0);
+        avx.advance(1e-9, 1.0);
+    }
+}
