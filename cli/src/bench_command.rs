@@ -9,6 +9,7 @@ use hfdem_kernel::Real;
 use crate::Error;
 use crate::explicit::Model;
 use crate::insertion::insert;
+use crate::lanes::Isa;
 use crate::run::{build_model, scene_mesh, time_step};
 use crate::scene::{Precision, Scene};
 
@@ -29,6 +30,10 @@ pub struct BenchArgs {
     /// others add what its neighbours took).
     #[arg(long, default_value_t = 5)]
     pub repeats: usize,
+    /// Instruction sets of the face-assembly loop to time (default: the
+    /// best this CPU has).
+    #[arg(long, value_enum, value_delimiter = ',')]
+    pub isa: Vec<Isa>,
 }
 
 /// One timing.
@@ -44,6 +49,8 @@ pub struct Timing {
     pub threads: usize,
     /// Scalar type of the element arithmetic.
     pub precision: Precision,
+    /// Instruction set of the face-assembly loop (None: element assembly).
+    pub isa: Option<Isa>,
     /// Wall time per tet per step (ns), cohesive elements included: the
     /// fastest of the repeats.
     pub ns_per_tet_step: f64,
@@ -53,21 +60,21 @@ pub struct Timing {
     pub bytes_per_tet: f64,
 }
 
-/// Times `steps` explicit steps of `model` (elastic, loaded to 30 % of the onset strain).
+/// Times `steps` explicit steps of `model` (elastic, loaded to 30 % of
+/// the onset strain), each [`Model::forces_then_advance`].
 pub fn time_steps<T: Real>(model: &mut Model<T>, dt: f64, steps: usize) -> f64 {
     let strain = 0.3 * 440.0 / 335_000.0;
     for (u, x) in model.u.iter_mut().zip(&model.x0) {
         u[2] = strain * x[2];
     }
-    model.compute_forces(false);
+    // A step between output rows, as `run` takes it: the forces of the
+    // current displacements, then the node update.
     for _ in 0..steps / 10 {
-        model.advance(dt, 1.0);
-        model.compute_forces(false);
+        model.forces_then_advance(dt, 1.0);
     }
     let t = Instant::now();
     for _ in 0..steps {
-        model.advance(dt, 1.0);
-        model.compute_forces(false);
+        model.forces_then_advance(dt, 1.0);
     }
     1e9 * t.elapsed().as_secs_f64() / (steps as f64 * model.tets.len() as f64)
 }
@@ -82,6 +89,7 @@ struct Job {
     threads: usize,
     steps: usize,
     repeats: usize,
+    isa: Isa,
 }
 
 /// Times `model` (in the scalar type `job.precision` names) on a pool of
@@ -95,6 +103,11 @@ fn timing<T: Real>(model: &Model<T>, job: Job) -> Result<Timing, Error> {
             reason: e.to_string(),
         })?;
     let mut m = model.clone();
+    let mut model = model.clone();
+    if let Some(faces) = model.faces.as_mut() {
+        faces.isa = job.isa;
+    }
+    let model = &model;
     let mut ns: Vec<f64> = (0..job.repeats.max(1))
         .map(|_| {
             m.clone_from(model);
@@ -108,6 +121,7 @@ fn timing<T: Real>(model: &Model<T>, job: Job) -> Result<Timing, Error> {
         cohesive: m.cohesive.len(),
         threads: pool.install(|| m.threads_used()),
         precision: job.precision,
+        isa: m.faces.as_ref().map(|f| f.isa),
         ns_per_tet_step: ns[0],
         median_ns_per_tet_step: ns[ns.len() / 2],
         bytes_per_tet: m.memory_bytes() as f64 / m.tets.len() as f64,
@@ -116,10 +130,21 @@ fn timing<T: Real>(model: &Model<T>, job: Job) -> Result<Timing, Error> {
 
 /// Runs `hfdem bench`.
 pub fn run(args: &BenchArgs) -> Result<(), Error> {
+    let isas = if args.isa.is_empty() {
+        vec![Isa::detect()]
+    } else {
+        args.isa.clone()
+    };
+    if let Some(isa) = isas.iter().find(|i| !i.available()) {
+        return Err(Error::InvalidValue {
+            field: "isa".into(),
+            reason: format!("this CPU cannot run {}", isa.name()),
+        });
+    }
     let all = std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1);
     println!(
-        "{:>4} {:>7} {:>8} {:>7} {:>9} {:>14} {:>8} {:>12}",
-        "case", "tets", "cohesive", "threads", "precision", "ns/tet-step", "median", "bytes/tet"
+        "{:>4} {:>7} {:>8} {:>7} {:>9} {:>8} {:>14} {:>8} {:>12}",
+        "case", "tets", "cohesive", "threads", "precision", "isa", "ns/tet-step", "median", "bytes/tet"
     );
     for case in &args.cases {
         let mut scene = Scene::default();
@@ -134,7 +159,11 @@ pub fn run(args: &BenchArgs) -> Result<(), Error> {
             threads.push(all);
         }
         for n in threads {
-            for precision in &args.precision {
+            for (precision, isa) in args
+                .precision
+                .iter()
+                .flat_map(|p| isas.iter().map(move |i| (p, *i)))
+            {
                 let job = Job {
                     precision: *precision,
                     case: *case,
@@ -142,18 +171,20 @@ pub fn run(args: &BenchArgs) -> Result<(), Error> {
                     threads: n,
                     steps: args.steps,
                     repeats: args.repeats,
+                    isa,
                 };
                 let t = match precision {
                     Precision::F64 => timing(&model, job)?,
                     Precision::F32 => timing(&model.cast::<f32>()?, job)?,
                 };
                 println!(
-                    "{:>4} {:>7} {:>8} {:>7} {:>9} {:>14.1} {:>8.1} {:>12.0}",
+                    "{:>4} {:>7} {:>8} {:>7} {:>9} {:>8} {:>14.1} {:>8.1} {:>12.0}",
                     t.case,
                     t.tets,
                     t.cohesive,
                     t.threads,
                     t.precision.name(),
+                    t.isa.map_or("elements", Isa::name),
                     t.ns_per_tet_step,
                     t.median_ns_per_tet_step,
                     t.bytes_per_tet

@@ -28,7 +28,7 @@ use rayon::prelude::*;
 use crate::Error;
 use crate::cohesive::{self, Cohesive, CohesiveChunk, NodeForces, POINTS, Scatter, SlotForces};
 use crate::face_assembly::{
-    self, CohesiveData, ElementShare, Faces, PartFinish, PartPass, PassResult, Shared,
+    self, CohesiveData, ElementShare, Faces, NodeUpdate, PartFinish, PartPass, PassResult, Shared,
 };
 use crate::insertion::CohesiveMesh;
 use crate::lanes::LANES;
@@ -255,7 +255,7 @@ impl Model<f64> {
         let roller = nearest([hi[0], lo[1], lo[2]]);
         bcf[pin as usize] |= bc::FIX_X | bc::FIX_Y;
         bcf[roller as usize] |= bc::FIX_Y;
-        let constraints = Constraints::new(&bcf, &inv_mass);
+        let constraints = Constraints::new(&bcf);
         // Parts: contiguous tet ranges; node i belongs to the part of the
         // first tet that uses it (insertion numbers nodes by first use, so
         // these are contiguous ranges, checked below).
@@ -388,7 +388,7 @@ impl Model<f64> {
             part.gather = gather.len()..gather.len() + g.len();
             gather.extend(g);
         }
-        let faces = Faces::build(&mesh.tets, &geo, &parts, &cohesive, &spec.law);
+        let faces = Faces::build(n, &mesh.tets, &geo, &parts, &cohesive, &spec.law);
         Ok(Model {
             x0: mesh.nodes.clone(),
             mass,
@@ -474,7 +474,7 @@ impl Model<f64> {
             integration: c.integration,
         };
         let faces = self.faces.as_ref().and_then(|f| {
-            let mut faces = Faces::build(&self.tets, &geo, &self.parts, &cohesive, &law)?;
+            let mut faces = Faces::build(self.x0.len(), &self.tets, &geo, &self.parts, &cohesive, &law)?;
             faces.isa = f.isa;
             Some(faces)
         });
@@ -508,49 +508,39 @@ impl Model<f64> {
 /// The boundary conditions as [`Model::advance`] applies them.
 #[derive(Debug, Clone, PartialEq)]
 struct Constraints {
-    /// Per node and component: 1/mass where the component is free, 0
-    /// where it is fixed or driven.
-    free_inv_mass: Vec<[f64; 3]>,
     /// The fixed components, `[node, component]`.
     fixed: Vec<[u32; 2]>,
-    /// The nodes whose z velocity is driven.
+    /// The nodes whose z velocity is driven (and not fixed).
     driven: Vec<u32>,
+    /// Their displacements before the update: the fixed ones, then the
+    /// driven ones.
+    saved: Vec<f64>,
 }
 
 impl Constraints {
-    /// From the flags ([`bc`]) and inverse masses of the nodes.
-    fn new(flags: &[u8], inv_mass: &[f64]) -> Self {
+    /// From the flags ([`bc`]) of the nodes.
+    fn new(flags: &[u8]) -> Self {
         let mut fixed = Vec::new();
         let mut driven = Vec::new();
-        let free_inv_mass = flags
-            .iter()
-            .zip(inv_mass)
-            .enumerate()
-            .map(|(i, (flag, im))| {
-                if flag & bc::DRIVE_Z != 0 {
-                    driven.push(i as u32);
+        for (i, flag) in flags.iter().enumerate() {
+            for d in 0..3 {
+                if flag & (1 << d) != 0 {
+                    fixed.push([i as u32, d]);
                 }
-                [0, 1, 2].map(|d| {
-                    if flag & (1 << d) != 0 {
-                        fixed.push([i as u32, d]);
-                    }
-                    let prescribed = flag & (1 << d) != 0 || (d == 2 && flag & bc::DRIVE_Z != 0);
-                    if prescribed { 0.0 } else { *im }
-                })
-            })
-            .collect();
-        Constraints {
-            free_inv_mass,
-            fixed,
-            driven,
+            }
+            if flag & bc::DRIVE_Z != 0 && flag & bc::FIX_Z == 0 {
+                driven.push(i as u32);
+            }
         }
+        let saved = vec![0.0; fixed.len() + driven.len()];
+        Constraints { fixed, driven, saved }
     }
 
     /// Bytes held.
     fn memory_bytes(&self) -> usize {
-        core::mem::size_of_val(self.free_inv_mass.as_slice())
-            + core::mem::size_of_val(self.fixed.as_slice())
+        core::mem::size_of_val(self.fixed.as_slice())
             + core::mem::size_of_val(self.driven.as_slice())
+            + core::mem::size_of_val(self.saved.as_slice())
     }
 }
 
@@ -609,7 +599,7 @@ impl<T: Real> Model<T> {
     /// energies and the number of cohesive points the kernel rejected.
     pub fn compute_forces(&mut self, energy: bool) -> (Energy, usize) {
         if self.faces.is_some() {
-            return self.compute_forces_by_faces(energy);
+            return self.compute_forces_by_faces(energy, None);
         }
         let (lambda, mu) = self.elastic.lame();
         let (lambda, mu) = (T::from_f64(lambda), T::from_f64(mu));
@@ -751,7 +741,10 @@ impl<T: Real> Model<T> {
     /// [`Model::compute_forces`] by the face assembly
     /// ([`crate::face_assembly`]): a first pass in parallel over the parts,
     /// and a second one only if some face took the slow path.
-    fn compute_forces_by_faces(&mut self, energy: bool) -> (Energy, usize) {
+    /// The face assembly's forces; with `update: Some(dt)`, the nodes'
+    /// free update fused in (velocities, and displacements into
+    /// `Faces::u_next`).
+    fn compute_forces_by_faces(&mut self, energy: bool, update: Option<f64>) -> (Energy, usize) {
         let Some(faces) = self.faces.as_mut() else {
             return (Energy::default(), 0);
         };
@@ -781,17 +774,26 @@ impl<T: Real> Model<T> {
         let mut cross_rest: ElementRest<'_, T> = (state_cross, elastic_cross, forces_cross);
         let mut force_rest: &mut [[T; 3]] = &mut self.force;
         let mut slow_rest: &mut [u8] = &mut faces.slow;
+        let mut nodes_rest = NodeRest {
+            u: &self.u,
+            v: &mut self.v,
+            inv_mass: &self.inv_mass,
+            u_next: &mut faces.u_next,
+        };
         let mut work = Vec::with_capacity(self.parts.len());
         for part in &self.parts {
             let blocks = part.tets.start / LANES..part.tets.end.div_ceil(LANES);
+            let nodes = nodes_rest.split_front(part.nodes.len());
             work.push(PartPass {
                 part,
                 blocks: &faces.blocks[blocks],
+                max_partner: faces.max_partner,
                 links: &faces.links[part.tets.clone()],
                 slow: split_front(&mut slow_rest, part.tets.len()),
                 force: split_front(&mut force_rest, part.nodes.len()),
                 own: element_share(&mut own_rest, &part.cohesive),
                 cross: element_share(&mut cross_rest, &part.cross_cohesive),
+                update: update.map(|dt| nodes.update(dt)),
             });
         }
         let parallel = self.parts.len() >= PARALLEL_PARTS;
@@ -812,10 +814,17 @@ impl<T: Real> Model<T> {
         if results.iter().any(|r| r.slow_tets > 0) {
             let mut force_rest: &mut [[T; 3]] = &mut self.force;
             let mut blocks_rest: &mut [face_assembly::TetBlock<T>] = &mut faces.blocks;
+            let mut nodes_rest = NodeRest {
+                u: &self.u,
+                v: &mut self.v,
+                inv_mass: &self.inv_mass,
+                u_next: &mut faces.u_next,
+            };
             let mut finish = Vec::with_capacity(self.parts.len());
             for (part, r) in self.parts.iter().zip(&results) {
                 let blocks = split_front(&mut blocks_rest, part.tets.len().div_ceil(LANES));
                 let force = split_front(&mut force_rest, part.nodes.len());
+                let nodes = nodes_rest.split_front(part.nodes.len());
                 if r.slow_tets > 0 {
                     finish.push(PartFinish {
                         part,
@@ -823,6 +832,7 @@ impl<T: Real> Model<T> {
                         links: &faces.links[part.tets.clone()],
                         slow: &faces.slow[part.tets.clone()],
                         force,
+                        update: update.map(|dt| nodes.update(dt)),
                     });
                 }
             }
@@ -838,6 +848,36 @@ impl<T: Real> Model<T> {
         (total, rejected)
     }
 
+    /// [`Model::compute_forces`] without energies, then
+    /// [`Model::advance`] with those forces: bitwise the same result,
+    /// in one pass over the nodes where the face assembly applies (each
+    /// tet's nodes are updated as soon as their forces are complete, into
+    /// a second displacement buffer, since the other tets still read the
+    /// old displacements). Returns the points the kernel rejected.
+    pub fn forces_then_advance(&mut self, dt: f64, v_top: f64) -> usize {
+        if self.faces.is_none() {
+            let (_, rejected) = self.compute_forces(false);
+            self.advance(dt, v_top);
+            return rejected;
+        }
+        let (_, rejected) = self.compute_forces_by_faces(false, Some(dt));
+        if let Some(faces) = self.faces.as_mut() {
+            let un = &mut faces.u_next;
+            for [i, d] in &self.constraints.fixed {
+                let (i, d) = (*i as usize, *d as usize);
+                self.v[i][d] = 0.0;
+                un[i][d] = self.u[i][d] + dt * 0.0;
+            }
+            for i in &self.constraints.driven {
+                let i = *i as usize;
+                self.v[i][2] = v_top;
+                un[i][2] = self.u[i][2] + dt * v_top;
+            }
+            core::mem::swap(&mut self.u, un);
+        }
+        rejected
+    }
+
     /// Boundary-condition flags of every node ([`bc`]).
     pub fn bc(&self) -> &[u8] {
         &self.bc
@@ -847,7 +887,7 @@ impl<T: Real> Model<T> {
     /// and rebuilds what [`Model::advance`] derives from them.
     pub fn update_bc(&mut self, edit: impl FnOnce(&mut [u8])) {
         edit(&mut self.bc);
-        self.constraints = Constraints::new(&self.bc, &self.inv_mass);
+        self.constraints = Constraints::new(&self.bc);
     }
 
     /// Kinetic energy `sum m v^2 / 2` (N mm) at the last full step, with
@@ -887,46 +927,50 @@ impl<T: Real> Model<T> {
     /// forces: `v += dt (-f/m)`, `u += dt v`; fixed components stay at
     /// zero and the top face moves with `v_top`. In f64 whatever `T`.
     ///
-    /// Branch-free: the prescribed velocities are set first, and their
-    /// components have a zero inverse mass in the model's constraints, so
-    /// one loop over all components (vectorised by the compiler) leaves
-    /// them as set.
+    /// One loop over all nodes (vectorised by the compiler, reading one
+    /// inverse mass per node), then the few prescribed components put
+    /// back: their displacements are saved before the loop and advanced
+    /// with their prescribed velocities, exactly what a per-component
+    /// test in the loop would give.
     pub fn advance(&mut self, dt: f64, v_top: f64) {
-        for [i, d] in &self.constraints.fixed {
-            self.v[*i as usize][*d as usize] = 0.0;
+        let c = &mut self.constraints;
+        let (saved_fixed, saved_driven) = c.saved.split_at_mut(c.fixed.len());
+        for (s, [i, d]) in saved_fixed.iter_mut().zip(&c.fixed) {
+            *s = self.u[*i as usize][*d as usize];
         }
-        for i in &self.constraints.driven {
-            self.v[*i as usize][2] = v_top;
+        for (s, i) in saved_driven.iter_mut().zip(&c.driven) {
+            *s = self.u[*i as usize][2];
         }
         let update = |((u, v), (im, f)): NodeChunk<'_, T>| {
-            let (u, v) = (u.as_flattened_mut(), v.as_flattened_mut());
-            for (((u, v), im), f) in u.iter_mut().zip(v).zip(im.as_flattened()).zip(f.as_flattened()) {
-                *v -= dt * f.to_f64() * im;
-                *u += dt * *v;
+            for (((u, v), im), f) in u.iter_mut().zip(v).zip(im).zip(f) {
+                for d in 0..3 {
+                    v[d] -= dt * f[d].to_f64() * im;
+                    u[d] += dt * v[d];
+                }
             }
         };
         if self.parts.len() >= PARALLEL_PARTS {
             self.u
                 .par_chunks_mut(CHUNK)
                 .zip(self.v.par_chunks_mut(CHUNK))
-                .zip(
-                    self.constraints
-                        .free_inv_mass
-                        .par_chunks(CHUNK)
-                        .zip(self.force.par_chunks(CHUNK)),
-                )
+                .zip(self.inv_mass.par_chunks(CHUNK).zip(self.force.par_chunks(CHUNK)))
                 .for_each(update);
         } else {
             self.u
                 .chunks_mut(CHUNK)
                 .zip(self.v.chunks_mut(CHUNK))
-                .zip(
-                    self.constraints
-                        .free_inv_mass
-                        .chunks(CHUNK)
-                        .zip(self.force.chunks(CHUNK)),
-                )
+                .zip(self.inv_mass.chunks(CHUNK).zip(self.force.chunks(CHUNK)))
                 .for_each(update);
+        }
+        for (s, [i, d]) in saved_fixed.iter().zip(&c.fixed) {
+            let (i, d) = (*i as usize, *d as usize);
+            self.v[i][d] = 0.0;
+            self.u[i][d] = s + dt * 0.0;
+        }
+        for (s, i) in saved_driven.iter().zip(&c.driven) {
+            let i = *i as usize;
+            self.v[i][2] = v_top;
+            self.u[i][2] = s + dt * v_top;
         }
     }
 }
@@ -1107,9 +1151,59 @@ fn split_front<'a, X>(rest: &mut &'a mut [X], n: usize) -> &'a mut [X] {
 }
 
 /// A chunk of the node arrays for the node update: (u, v), (free 1/m, f).
+/// The node arrays not yet split among the parts.
+struct NodeRest<'a> {
+    u: &'a [[f64; 3]],
+    v: &'a mut [[f64; 3]],
+    inv_mass: &'a [f64],
+    u_next: &'a mut [[f64; 3]],
+}
+
+/// One part's node arrays.
+struct PartNodes<'a> {
+    u: &'a [[f64; 3]],
+    v: &'a mut [[f64; 3]],
+    inv_mass: &'a [f64],
+    u_next: &'a mut [[f64; 3]],
+}
+
+impl<'a> NodeRest<'a> {
+    /// The next `n` nodes.
+    fn split_front(&mut self, n: usize) -> PartNodes<'a> {
+        let n = n
+            .min(self.u.len())
+            .min(self.v.len())
+            .min(self.inv_mass.len())
+            .min(self.u_next.len());
+        let (u, u_rest) = self.u.split_at(n);
+        let (im, im_rest) = self.inv_mass.split_at(n);
+        self.u = u_rest;
+        self.inv_mass = im_rest;
+        PartNodes {
+            u,
+            v: split_front(&mut self.v, n),
+            inv_mass: im,
+            u_next: split_front(&mut self.u_next, n),
+        }
+    }
+}
+
+impl<'a> PartNodes<'a> {
+    /// Their fused update with step `dt`.
+    fn update(self, dt: f64) -> NodeUpdate<'a> {
+        NodeUpdate {
+            dt,
+            u: self.u,
+            v: self.v,
+            inv_mass: self.inv_mass,
+            u_next: self.u_next,
+        }
+    }
+}
+
 type NodeChunk<'a, T> = (
     (&'a mut [[f64; 3]], &'a mut [[f64; 3]]),
-    (&'a [[f64; 3]], &'a [[T; 3]]),
+    (&'a [f64], &'a [[T; 3]]),
 );
 
 /// The read-only cohesive arrays of a model, to cut into work units.

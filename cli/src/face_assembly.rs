@@ -78,8 +78,11 @@ pub struct FaceLinks {
 /// The face assembly of a model (see the module documentation).
 #[derive(Debug, Clone)]
 pub struct Faces<T> {
-    /// Tets in blocks of [`LANES`].
-    pub blocks: Vec<TetBlock<T>>,
+    /// Tets in blocks of [`LANES`] (their partners fixed at build:
+    /// `max_partner` is their largest).
+    pub(crate) blocks: Vec<TetBlock<T>>,
+    /// The largest partner node of any block.
+    pub(crate) max_partner: u32,
     /// Per tet.
     pub links: Vec<FaceLinks>,
     /// Per tet, bit `f`: face `f` took the slow path in the last evaluation.
@@ -88,14 +91,18 @@ pub struct Faces<T> {
     pub element_forces: Vec<[T; 3]>,
     /// Instruction set of the block loop.
     pub isa: Isa,
+    /// The displacements a fused step writes (then swapped with the
+    /// model's).
+    pub u_next: Vec<[f64; 3]>,
 }
 
 impl<T: Real> Faces<T> {
     /// The face assembly of a model, if it applies: every tet has its own
-    /// four nodes in order, the parts start at multiples of [`LANES`]
+    /// four nodes in order (and there are no others), the parts start at multiples of [`LANES`]
     /// tets, the facet rule is nodal and K1 = K2; `None` otherwise (the
     /// model then assembles element by element).
     pub fn build(
+        n_nodes: usize,
         tets: &[[u32; 4]],
         geo: &[TetGeometry<T>],
         parts: &[Part],
@@ -108,6 +115,7 @@ impl<T: Real> Faces<T> {
             .enumerate()
             .all(|(t, n)| *n == [0, 1, 2, 3].map(|a| (4 * t + a) as u32));
         if !split
+            || n_nodes != 4 * tets.len()
             || cohesive.integration != Integration::Nodal
             || p.normal_stiffness != p.shear_stiffness
             || parts.iter().any(|q| q.tets.start % LANES != 0)
@@ -198,12 +206,18 @@ impl<T: Real> Faces<T> {
                 blk.energy_stiffness[f].0[l] = if owner { T::HALF * w * k } else { T::ZERO };
             }
         }
+        let max_partner = blocks
+            .iter()
+            .flat_map(|b| b.partner.as_flattened().as_flattened())
+            .fold(0, |m, p| m.max(*p));
         Some(Faces {
+            max_partner,
             blocks,
             links,
             slow: vec![0; n],
             element_forces: vec![[T::ZERO; 3]; ELEMENT_NODES * cohesive.len()],
             isa: Isa::detect(),
+            u_next: vec![[0.0; 3]; 4 * n],
         })
     }
 
@@ -213,6 +227,7 @@ impl<T: Real> Faces<T> {
             + core::mem::size_of_val(self.links.as_slice())
             + core::mem::size_of_val(self.slow.as_slice())
             + core::mem::size_of_val(self.element_forces.as_slice())
+            + core::mem::size_of_val(self.u_next.as_slice())
     }
 }
 
@@ -223,6 +238,9 @@ pub struct PartPass<'a, T> {
     pub part: &'a Part,
     /// Its blocks.
     pub blocks: &'a [TetBlock<T>],
+    /// The largest partner node of any block ([`Faces`]): the block
+    /// loop's unchecked reads rely on it, so only this crate sets it.
+    pub(crate) max_partner: u32,
     /// Its tets' links.
     pub links: &'a [FaceLinks],
     /// Its tets' slow-face bits (written).
@@ -234,6 +252,72 @@ pub struct PartPass<'a, T> {
     pub own: ElementShare<'a, T>,
     /// See `own`.
     pub cross: ElementShare<'a, T>,
+    /// The node update fused into the pass, if asked for.
+    pub update: Option<NodeUpdate<'a>>,
+}
+
+/// The node update fused into the passes (see
+/// [`crate::explicit::Model::forces_then_advance`]), over one part's nodes:
+/// each tet's nodes are updated as soon as their forces are complete.
+#[derive(Debug)]
+pub struct NodeUpdate<'a> {
+    /// Time step (s).
+    pub dt: f64,
+    /// The part's displacements before the step.
+    pub u: &'a [[f64; 3]],
+    /// The part's velocities (updated).
+    pub v: &'a mut [[f64; 3]],
+    /// The part's inverse masses.
+    pub inv_mass: &'a [f64],
+    /// The part's displacements after the step (written).
+    pub u_next: &'a mut [[f64; 3]],
+}
+
+impl NodeUpdate<'_> {
+    /// The central-difference update of the part-local nodes `nodes` (a
+    /// whole number of tets) with the part's forces `force`: `v -= dt f /
+    /// m`, `u_next = u + dt v`, the arithmetic of
+    /// [`crate::explicit::Model::advance`] (prescribed components are set
+    /// by the caller afterwards). A tet's four nodes at a time, as twelve
+    /// components in three [`Lanes`], so that the compiler vectorises it.
+    #[inline(always)]
+    fn apply<T: Real>(&mut self, nodes: core::ops::Range<usize>, force: &[[T; 3]]) {
+        let (Some(u), Some(v), Some(im), Some(un), Some(f)) = (
+            self.u.get(nodes.clone()),
+            self.v.get_mut(nodes.clone()),
+            self.inv_mass.get(nodes.clone()),
+            self.u_next.get_mut(nodes.clone()),
+            force.get(nodes),
+        ) else {
+            return;
+        };
+        let tets = u
+            .chunks_exact(4)
+            .zip(v.chunks_exact_mut(4))
+            .zip(im.chunks_exact(4))
+            .zip(un.chunks_exact_mut(4).zip(f.chunks_exact(4)));
+        let dt = Lanes::splat(self.dt);
+        for (((u, v), im), (un, f)) in tets {
+            // Components 4k .. 4k + 4 of the twelve (node = component / 3).
+            let (u, v) = (u.as_flattened(), v.as_flattened_mut());
+            let (un, f) = (un.as_flattened_mut(), f.as_flattened());
+            for k in 0..3 {
+                let lanes = |x: &[f64]| Lanes(core::array::from_fn(|l| x[4 * k + l]));
+                let f = Lanes(core::array::from_fn(|l| f[4 * k + l].to_f64()));
+                let im = Lanes(core::array::from_fn(|l| im[(4 * k + l) / 3]));
+                let vk = lanes(v) - dt * f * im;
+                let uk = lanes(u) + dt * vk;
+                v[4 * k..4 * k + 4].copy_from_slice(&vk.0);
+                un[4 * k..4 * k + 4].copy_from_slice(&uk.0);
+            }
+        }
+    }
+
+    /// Every node non-finite (a pass that could not run).
+    fn poison(&mut self) {
+        self.v.fill([f64::NAN; 3]);
+        self.u_next.fill([f64::NAN; 3]);
+    }
 }
 
 /// A part's range of cohesive elements, mutable.
@@ -327,16 +411,15 @@ fn first_pass_body<T: Real, const ENERGY: bool>(mut w: PartPass<'_, T>, s: Share
     let node0 = 4 * w.part.tets.start;
     let (lambda, mu) = (Lanes::splat(s.lambda), Lanes::splat(s.mu));
     let mut out = PassResult::default();
-    // Every partner index is below u.len() (so the block loop reads `u`
-    // unchecked); always true for a model built by [`Faces::build`], and
-    // a model whose `u` was cut short gets non-finite forces instead.
-    let max_partner = w
-        .blocks
-        .iter()
-        .flat_map(|b| b.partner.as_flattened().as_flattened())
-        .fold(0, |m, p| m.max(*p));
-    if max_partner as usize >= u.len() {
+    // Every partner index is at most `max_partner` (computed when the
+    // blocks were built, which nothing outside this crate can change), so
+    // below u.len() after this test, and the block loop reads `u`
+    // unchecked; a model whose `u` was cut short gets non-finite forces.
+    if w.max_partner as usize >= u.len() {
         w.force.fill([T::from_f64(f64::NAN); 3]);
+        if let Some(up) = w.update.as_mut() {
+            up.poison();
+        }
         return out;
     }
     let mut padded = [[0.0f64; 3]; 4 * LANES];
@@ -394,6 +477,19 @@ fn first_pass_body<T: Real, const ENERGY: bool>(mut w: PartPass<'_, T>, s: Share
         if ENERGY {
             out.energy.tets += tet_energy.sum_f64(count);
             out.energy.cohesive += face_energy.sum_f64(count);
+        }
+        // The tets whose forces are complete (no slow face) update their
+        // nodes now; the others in the second pass.
+        if let Some(up) = w.update.as_mut() {
+            if slow == [0; LANES] {
+                up.apply(local..local + 4 * count, w.force);
+            } else {
+                for (l, bits) in slow.iter().enumerate().take(count) {
+                    if *bits == 0 {
+                        up.apply(local + 4 * l..local + 4 * l + 4, w.force);
+                    }
+                }
+            }
         }
         for (l, bits) in slow.iter().enumerate().take(count) {
             let t = first + l;
@@ -584,12 +680,19 @@ pub struct PartFinish<'a, T> {
     pub slow: &'a [u8],
     /// Its nodes' forces.
     pub force: &'a mut [[T; 3]],
+    /// The node update of its tets with slow faces, if asked for.
+    pub update: Option<NodeUpdate<'a>>,
 }
 
 /// Second pass over one part: the slots of its slow faces added to their
-/// corners, and their fast-path limits refreshed from the elements'
-/// elastic flags.
-pub fn second_pass<T: Real>(w: PartFinish<'_, T>, element_forces: &[[T; 3]], elastic: &[bool], limit2: &[T]) {
+/// corners, their fast-path limits refreshed from the elements' elastic
+/// flags, and (if asked for) those tets' nodes updated.
+pub fn second_pass<T: Real>(
+    mut w: PartFinish<'_, T>,
+    element_forces: &[[T; 3]],
+    elastic: &[bool],
+    limit2: &[T],
+) {
     for (t, (bits, link)) in w.slow.iter().zip(w.links).enumerate() {
         if *bits == 0 {
             continue;
@@ -614,6 +717,9 @@ pub fn second_pass<T: Real>(w: PartFinish<'_, T>, element_forces: &[[T; 3]], ela
             {
                 blk.limit2[face].0[t % LANES] = if *el { *l2 } else { -T::ONE };
             }
+        }
+        if let Some(up) = w.update.as_mut() {
+            up.apply(4 * t..4 * t + 4, w.force);
         }
     }
 }

@@ -102,7 +102,8 @@ impl<T: Real> Arith for Lanes<T> {
 /// Instruction set the element loops run with. The default build targets
 /// the x86-64 baseline (SSE2); [`Isa::detect`] picks AVX2 where the CPU
 /// has it. Both give bitwise the same results (see the module docs).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
 pub enum Isa {
     /// Whatever the build targets (SSE2 on x86-64).
     Baseline,
@@ -118,6 +119,14 @@ impl Isa {
             return Isa::Avx2;
         }
         Isa::Baseline
+    }
+
+    /// Its name on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Isa::Baseline => "baseline",
+            Isa::Avx2 => "avx2",
+        }
     }
 
     /// True if this CPU can run it.

@@ -406,6 +406,8 @@ fn simulate<T: Real>(
     let mut failure_snapped = false;
     let mut max_residual = 0.0f64;
     let mut scale = 0.0f64;
+    // The node update of this step was taken by the last one's forces.
+    let mut advanced = false;
     let stop;
     loop {
         // Adaptive loading: the first damage (looked for every
@@ -419,7 +421,9 @@ fn simulate<T: Real>(
             });
         }
         let v_top = drive.velocity(t + 0.5 * dt);
-        model.advance(dt, v_top);
+        if !advanced {
+            model.advance(dt, v_top);
+        }
         t += dt;
         step += 1;
         let u_top = model.u[model.top[0] as usize][2];
@@ -427,7 +431,24 @@ fn simulate<T: Real>(
         let row_due = strain >= next_row;
         let snap_due = vtu && scene.output.snapshots > 0 && strain >= next_snap;
         let energy_due = row_due && rows.len().is_multiple_of(scene.output.energy_every);
-        let (mut energy, r) = model.compute_forces(energy_due || snap_due);
+        // A step that neither outputs, nor snaps, nor checks for damage,
+        // failure or the end takes the next step's node update together
+        // with its forces (bitwise the same, one pass over the nodes): the
+        // rest of this step reads only the forces, not the state.
+        let checks = row_due
+            || snap_due
+            || step.is_multiple_of(FRAGMENT_CHECK)
+            || (drive.awaits_damage() && step.is_multiple_of(DAMAGE_CHECK))
+            || (vtu && !failure_snapped && peak.0 > 0.0)
+            || strain >= scene.loading.end_strain
+            || (scene.loading.end_time > 0.0 && t >= scene.loading.end_time);
+        advanced = !checks;
+        let (mut energy, r) = if advanced {
+            let next_v_top = drive.velocity(t + 0.5 * dt);
+            (Energy::default(), model.forces_then_advance(dt, next_v_top))
+        } else {
+            model.compute_forces(energy_due || snap_due)
+        };
         rejected += r;
         // Top reaction, with the inertia of the driven nodes during a ramp.
         let accel = (v_top - v_prev) / dt;

@@ -114,8 +114,12 @@ fn faces_match_elements_f32() {
 
 #[test]
 fn sse2_and_avx2_loops_agree_bitwise() {
-    if !Isa::Avx2.available() {
-        eprintln!("no AVX2 on this CPU: only the baseline loop runs");
+    let isas: Vec<Isa> = [Isa::Baseline, Isa::Avx2]
+        .into_iter()
+        .filter(|i| i.available())
+        .collect();
+    if isas.len() < 2 {
+        eprintln!("only the baseline loop runs on this CPU");
         return;
     }
     let mut base = case2();
@@ -125,20 +129,31 @@ fn sse2_and_avx2_loops_agree_bitwise() {
     for (ui, r) in base.u.iter_mut().zip(&r) {
         *ui = r.map(|c| c * 0.3 * failure);
     }
-    let mut avx = base.clone();
-    base.faces.as_mut().unwrap().isa = Isa::Baseline;
-    avx.faces.as_mut().unwrap().isa = Isa::Avx2;
+    let mut models: Vec<Model> = isas
+        .iter()
+        .map(|isa| {
+            let mut m = base.clone();
+            m.faces.as_mut().unwrap().isa = *isa;
+            m
+        })
+        .collect();
     for _ in 0..3 {
-        let (ea, _) = base.compute_forces(true);
-        let (eb, _) = avx.compute_forces(true);
-        assert_eq!(ea, eb);
-        assert!(
-            base.force
-                .iter()
-                .zip(&avx.force)
-                .all(|(a, b)| a.map(f64::to_bits) == b.map(f64::to_bits))
-        );
-        base.advance(1e-9, 1.0);
-        avx.advance(1e-9, 1.0);
+        let (first, rest) = models.split_first_mut().unwrap();
+        let (ea, _) = first.compute_forces(true);
+        for (m, isa) in rest.iter_mut().zip(&isas[1..]) {
+            let (eb, _) = m.compute_forces(true);
+            assert_eq!(ea, eb, "{isa:?}");
+            assert!(
+                first
+                    .force
+                    .iter()
+                    .zip(&m.force)
+                    .all(|(a, b)| a.map(f64::to_bits) == b.map(f64::to_bits)),
+                "{isa:?}"
+            );
+        }
+        for m in models.iter_mut() {
+            m.advance(1e-9, 1.0);
+        }
     }
 }

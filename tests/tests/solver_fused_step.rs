@@ -1,0 +1,126 @@
+//! Goal: `Model::forces_then_advance` (the face assembly's forces with
+//! the node update fused into the same pass) is bitwise
+//! `compute_forces(false)` followed by `advance`, on one thread and on
+//! two, through damage and failure.
+//!
+//! Geometry: the paper's specimen, Case 2 mesh (3478 tets in 4 parts,
+//! every interior facet cohesive), seed 1; f64 and f32.
+//!
+//! Loading: the run's boundary conditions (bottom u_z = 0 and two pins,
+//! top driven at v_z), from random node displacements of 0.6 x the mode
+//! I failure opening, so that some elements are on the slow path from
+//! the first step (their tets are updated in the second pass), with the
+//! top driven at 2e5 mm/s; 60 steps of 0.9 x the critical step.
+//!
+//! Expected: displacements, velocities, forces and every point state
+//! bitwise equal after every step; damaged and failed elements present.
+
+use hfdem::explicit::Model;
+use hfdem::insertion::insert;
+use hfdem::run::{build_model, scene_mesh, time_step};
+use hfdem::scene::Scene;
+use hfdem_kernel::Real;
+
+fn field(n: usize) -> Vec<[f64; 3]> {
+    let mut state = 0x2545_f491_4f6c_dd1du64;
+    let mut unit = || {
+        state = state
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        (state >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+    };
+    (0..n).map(|_| [unit(), unit(), unit()]).collect()
+}
+
+fn bits<T: Real>(m: &Model<T>) -> [Vec<u64>; 4] {
+    [
+        m.u.iter().flatten().map(|x| x.to_bits()).collect(),
+        m.v.iter().flatten().map(|x| x.to_bits()).collect(),
+        m.force.iter().flatten().map(|x| x.to_f64().to_bits()).collect(),
+        (0..m.cohesive.len())
+            .map(|e| m.cohesive.damage(e).to_bits())
+            .collect(),
+    ]
+}
+
+/// `steps` of both, on `threads` threads; returns the damaged and failed
+/// elements at the end.
+fn check<T: Real>(mut separate: Model<T>, dt: f64, threads: usize, steps: usize) -> (usize, usize) {
+    let scene = Scene::default();
+    let failure = 2.0 * scene.cohesive.normal_toughness / scene.cohesive.normal_strength;
+    // A band of random openings across the middle (slow path from the
+    // start), nothing elsewhere (fast path until the top's motion
+    // arrives).
+    for ((u, x), r) in separate
+        .u
+        .iter_mut()
+        .zip(&separate.x0)
+        .zip(field(separate.x0.len()))
+    {
+        if (1.0..1.2).contains(&x[2]) {
+            *u = r.map(|c| c * 0.6 * failure);
+        }
+    }
+    let mut fused = separate.clone();
+    assert!(fused.faces.is_some(), "the fused step needs the face assembly");
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap();
+    pool.install(|| {
+        separate.compute_forces(false);
+        for step in 0..steps {
+            // Both at u(n+1), with the forces of u(n).
+            separate.advance(dt, V_TOP);
+            fused.forces_then_advance(dt, V_TOP);
+            let names = ["displacements", "velocities", "forces", "damage"];
+            for ((a, b), name) in bits(&separate).iter().zip(&bits(&fused)).zip(names) {
+                assert!(a == b, "step {step}, {threads} threads: {name} differ");
+            }
+            separate.compute_forces(false);
+        }
+    });
+    let damaged = (0..fused.cohesive.len())
+        .filter(|e| fused.cohesive.damage(*e) > 0.0)
+        .count();
+    let failed = (0..fused.cohesive.len())
+        .filter(|e| fused.cohesive.failed(*e))
+        .count();
+    (damaged, failed)
+}
+
+const V_TOP: f64 = 2e5;
+
+fn case2() -> (Model, f64) {
+    let mut scene = Scene::default();
+    scene.mesh.case = 2;
+    let cmesh = insert(&scene_mesh(&scene).unwrap(), &scene.cohesive.region).unwrap();
+    let (model, _, _) = build_model(&scene, &cmesh).unwrap();
+    let dt = time_step(&scene, &model).dt;
+    assert!(model.parts.len() >= 3, "{} parts", model.parts.len());
+    (model, dt)
+}
+
+#[test]
+fn fused_step_is_bitwise_the_separate_one_f64() {
+    let (model, dt) = case2();
+    for threads in [1, 2] {
+        let (damaged, failed) = check(model.clone(), dt, threads, 60);
+        println!("f64, {threads} threads: {damaged} damaged, {failed} failed");
+        assert!(
+            damaged > failed && failed > 0,
+            "{damaged} damaged, {failed} failed"
+        );
+    }
+}
+
+#[test]
+fn fused_step_is_bitwise_the_separate_one_f32() {
+    let (model, dt) = case2();
+    let (damaged, failed) = check(model.cast::<f32>().unwrap(), dt, 2, 60);
+    println!("f32, 2 threads: {damaged} damaged, {failed} failed");
+    assert!(
+        damaged > failed && failed > 0,
+        "{damaged} damaged, {failed} failed"
+    );
+}
