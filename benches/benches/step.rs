@@ -1,5 +1,6 @@
 //! One explicit step (tets, cohesive elements through the kernel, boundary
-//! conditions, node update) on the Table 2 meshes, on one and two threads,
+//! conditions, node update: `Model::forces_then_advance`, the step the run
+//! takes between output rows) on the Table 2 meshes, on one and two threads,
 //! in f64 and in f32 (`precision = "f32"`).
 //! Throughput is in tet-steps, so criterion's time per element is the ns
 //! per tet-step of BENCHMARKS.md.
@@ -43,10 +44,8 @@ fn bench_model<T: Real>(group: &mut BenchmarkGroup<'_, WallTime>, name: &str, mo
         let mut m = model.clone();
         group.bench_function(BenchmarkId::new(name, format!("{threads}threads")), |b| {
             pool.install(|| {
-                b.iter(|| {
-                    m.advance(dt, 1.0);
-                    m.compute_forces(false);
-                })
+                // A step between output rows, as the run takes it.
+                b.iter(|| m.forces_then_advance(dt, 1.0))
             })
         });
     }
