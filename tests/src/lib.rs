@@ -2,4 +2,5 @@
 //! fuzz targets in `fuzz/` (so that the corpus replay on stable checks the
 //! same invariants as the fuzzer).
 
+pub mod field;
 pub mod invariants;

@@ -26,16 +26,10 @@ use hfdem::lanes::Isa;
 use hfdem::run::{build_model, scene_mesh};
 use hfdem::scene::Scene;
 use hfdem_kernel::Real;
+use hfdem_tests::field::unit_field;
 
 fn field(n: usize) -> Vec<[f64; 3]> {
-    let mut state = 0x9e37_79b9_7f4a_7c15u64;
-    let mut unit = || {
-        state = state
-            .wrapping_mul(6_364_136_223_846_793_005)
-            .wrapping_add(1_442_695_040_888_963_407);
-        (state >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-    };
-    (0..n).map(|_| [unit(), unit(), unit()]).collect()
+    unit_field(n, 0x9e37_79b9_7f4a_7c15)
 }
 
 fn compare<T: Real>(faces: &mut Model<T>, tol_force: f64, tol_energy: f64) {

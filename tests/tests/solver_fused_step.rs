@@ -20,16 +20,10 @@ use hfdem::insertion::insert;
 use hfdem::run::{build_model, scene_mesh, time_step};
 use hfdem::scene::Scene;
 use hfdem_kernel::Real;
+use hfdem_tests::field::unit_field;
 
 fn field(n: usize) -> Vec<[f64; 3]> {
-    let mut state = 0x2545_f491_4f6c_dd1du64;
-    let mut unit = || {
-        state = state
-            .wrapping_mul(6_364_136_223_846_793_005)
-            .wrapping_add(1_442_695_040_888_963_407);
-        (state >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-    };
-    (0..n).map(|_| [unit(), unit(), unit()]).collect()
+    unit_field(n, 0x2545_f491_4f6c_dd1d)
 }
 
 fn bits<T: Real>(m: &Model<T>) -> [Vec<u64>; 4] {

@@ -23,6 +23,7 @@ use hfdem::explicit::{Model, ModelSpec};
 use hfdem::insertion::insert;
 use hfdem::run::{build_model, scene_mesh};
 use hfdem::scene::Scene;
+use hfdem_tests::field::unit_field;
 
 #[test]
 fn parts_and_slots_match_one_part() {
@@ -52,14 +53,7 @@ fn parts_and_slots_match_one_part() {
     assert_eq!(one.cross_cohesive, one.cohesive.len());
 
     let failure = 2.0 * scene.cohesive.normal_toughness / scene.cohesive.normal_strength;
-    let mut state = 0x9e37_79b9_7f4a_7c15u64;
-    let mut unit = || {
-        state = state
-            .wrapping_mul(6_364_136_223_846_793_005)
-            .wrapping_add(1_442_695_040_888_963_407);
-        (state >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-    };
-    let field: Vec<[f64; 3]> = (0..one.x0.len()).map(|_| [unit(), unit(), unit()]).collect();
+    let field = unit_field(one.x0.len(), 0x9e37_79b9_7f4a_7c15);
     let mut failed_seen = 0;
     for scale in [0.01, 0.05, 0.2, 0.5, 1.0, 2.0] {
         for m in [&mut parts, &mut one] {
