@@ -42,13 +42,6 @@ impl<T: Real> Lanes<T> {
         Lanes([x; LANES])
     }
 
-    /// Lane-wise `self < other`.
-    #[inline(always)]
-    pub fn lt(self, other: Self) -> [bool; LANES] {
-        let (a, b) = (self.0, other.0);
-        [a[0] < b[0], a[1] < b[1], a[2] < b[2], a[3] < b[3]]
-    }
-
     /// Lane-wise larger value (NaN-free inputs).
     #[inline(always)]
     pub fn max(self, other: Self) -> Self {
@@ -143,14 +136,13 @@ mod tests {
     use super::*;
 
     #[test]
-    fn lanes_match_scalars_works() {
+    fn lanes_match_scalars() {
         let a = Lanes([1.0, -2.0, 3.5, 0.25]);
         let b = Lanes([0.5, 4.0, -1.0, 0.25]);
         let s = a * b - a + b;
         for l in 0..LANES {
             assert_eq!(s.0[l], a.0[l] * b.0[l] - a.0[l] + b.0[l]);
         }
-        assert_eq!(a.lt(b), [false, true, false, false]);
         assert_eq!(a.max(b).0, [1.0, 4.0, 3.5, 0.25]);
         assert_eq!(a.lt_one(b).0, [0.0, 1.0, 0.0, 0.0]);
         assert_eq!(a.sum_f64(2), -1.0);
