@@ -34,6 +34,7 @@ use crate::insertion::CohesiveMesh;
 use crate::lanes::LANES;
 use crate::scene::Integration;
 use crate::solid::{self, Elastic, TetGeometry};
+use crate::team::TeamSlot;
 
 /// Nodes per parallel task in the node update (fixed).
 pub const CHUNK: usize = 2048;
@@ -136,6 +137,8 @@ pub struct Model<T = f64> {
     /// rule, K1 = K2; see [`crate::face_assembly`]); `None`: element by
     /// element, with slots for the elements crossing parts.
     pub faces: Option<Faces<T>>,
+    /// The threads of the face assembly's passes ([`crate::team`]).
+    team: TeamSlot,
 }
 
 /// Energies of the model at one instant (N mm).
@@ -412,6 +415,7 @@ impl Model<f64> {
             bottom,
             size,
             faces,
+            team: TeamSlot::default(),
         })
     }
 
@@ -501,6 +505,7 @@ impl Model<f64> {
             bottom: self.bottom.clone(),
             size: self.size,
             faces,
+            team: TeamSlot::default(),
         })
     }
 }
@@ -798,10 +803,10 @@ impl<T: Real> Model<T> {
         }
         let parallel = self.parts.len() >= PARALLEL_PARTS;
         let pass = |w: PartPass<'_, T>| face_assembly::first_pass(w, shared, energy, isa);
-        let results: Vec<PassResult> = if parallel {
-            work.into_par_iter().map(pass).collect()
-        } else {
-            work.into_iter().map(pass).collect()
+        let mut team = parallel.then(|| self.team.get(rayon::current_num_threads()));
+        let results: Vec<PassResult> = match team.as_mut() {
+            Some(team) => team.map(work, pass),
+            None => work.into_iter().map(pass).collect(),
         };
         let mut total = Energy::default();
         let mut rejected = 0;
@@ -839,10 +844,11 @@ impl<T: Real> Model<T> {
             let (element_forces, elastic, limit2) = (&faces.element_forces, &c.elastic, &c.limit2);
             let second =
                 |w: PartFinish<'_, T>| face_assembly::second_pass(w, element_forces, elastic, limit2);
-            if parallel && finish.len() > 1 {
-                finish.into_par_iter().for_each(second);
-            } else {
-                finish.into_iter().for_each(second);
+            match team.as_mut() {
+                Some(team) => {
+                    team.map(finish, second);
+                }
+                None => finish.into_iter().for_each(second),
             }
         }
         (total, rejected)

@@ -26,6 +26,7 @@ pub mod strength;
 pub mod strengths_command;
 pub mod study;
 pub mod study_command;
+pub mod team;
 pub mod vtu;
 
 pub use error::Error;

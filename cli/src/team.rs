@@ -1,0 +1,279 @@
+//! A fixed team of threads for the explicit loop's parallel passes.
+//!
+//! A step of the face assembly is one or two short parallel passes
+//! (about half a millisecond on Case 4), thousands of times a second. A
+//! fork-join pool puts its idle workers to sleep and wakes them for the
+//! next pass; the team's workers stay with the loop instead: between
+//! passes they spin, then yield, and they park only when the loop has
+//! not called them for a while (output, checks, the end of a run).
+//!
+//! The team changes who computes, never what: [`Team::map`] hands out
+//! whole items (the model's parts) and returns their results in item
+//! order, so the results are bitwise those of a serial loop on any number
+//! of threads.
+
+use std::panic::{self, AssertUnwindSafe};
+use std::sync::atomic::{AtomicBool, AtomicU64, AtomicUsize, Ordering};
+use std::sync::{Arc, Mutex, PoisonError};
+use std::thread::{self, JoinHandle};
+
+/// Spin-loop hints of a waiting member before it starts yielding.
+const SPIN: u32 = 1 << 12;
+
+/// Yields of an idle worker before it parks.
+const YIELD: u32 = 1 << 10;
+
+/// A job: what every member runs once per [`Team::run`].
+type Job = dyn Fn() + Sync;
+
+/// The job of the current round, its lifetime erased (see [`Team::run`]).
+struct JobRef(*const Job);
+
+// SAFETY: the pointee is `Sync`, and `Team::run` keeps it alive until
+// every worker has finished with it.
+unsafe impl Send for JobRef {}
+
+/// What the members share.
+struct Shared {
+    /// Round counter: a worker runs the job once per increment.
+    round: AtomicU64,
+    /// The current round's job.
+    job: Mutex<Option<JobRef>>,
+    /// Workers that have not finished the current round.
+    pending: AtomicUsize,
+    /// A worker's job panicked in the current round.
+    panicked: AtomicBool,
+    /// The team is being dropped.
+    stop: AtomicBool,
+}
+
+/// The calling thread and `threads - 1` workers (see the module docs).
+pub struct Team {
+    shared: Arc<Shared>,
+    workers: Vec<JoinHandle<()>>,
+}
+
+impl core::fmt::Debug for Team {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("Team").field("threads", &self.threads()).finish()
+    }
+}
+
+impl Team {
+    /// A team of `threads` (at least 1: the caller alone).
+    pub fn new(threads: usize) -> Self {
+        let shared = Arc::new(Shared {
+            round: AtomicU64::new(0),
+            job: Mutex::new(None),
+            pending: AtomicUsize::new(0),
+            panicked: AtomicBool::new(false),
+            stop: AtomicBool::new(false),
+        });
+        let workers = (1..threads.max(1))
+            .map_while(|i| {
+                let s = Arc::clone(&shared);
+                thread::Builder::new()
+                    .name(format!("hfdem-team-{i}"))
+                    .spawn(move || work(&s))
+                    .ok()
+            })
+            .collect();
+        Team { shared, workers }
+    }
+
+    /// Threads, the caller's included.
+    pub fn threads(&self) -> usize {
+        self.workers.len() + 1
+    }
+
+    /// Runs `job` once on every member, the caller included, and returns
+    /// when all have finished. A panic in any member is resumed here.
+    pub fn run(&mut self, job: &(dyn Fn() + Sync)) {
+        if self.workers.is_empty() {
+            job();
+            return;
+        }
+        let s = &*self.shared;
+        // SAFETY: only the lifetime is erased. The workers use the pointer
+        // only between the round increment below and their decrement of
+        // `pending`, and this function does not return (or unwind) before
+        // `pending` is back to zero and the pointer is cleared, so `job`
+        // outlives every use. `&mut self` keeps rounds from overlapping.
+        let erased: *const Job =
+            unsafe { core::mem::transmute::<*const (dyn Fn() + Sync + '_), *const Job>(job) };
+        *s.job.lock().unwrap_or_else(PoisonError::into_inner) = Some(JobRef(erased));
+        s.pending.store(self.workers.len(), Ordering::SeqCst);
+        s.round.fetch_add(1, Ordering::SeqCst);
+        for w in &self.workers {
+            w.thread().unpark();
+        }
+        let mine = panic::catch_unwind(AssertUnwindSafe(job));
+        let mut waits = 0u32;
+        while s.pending.load(Ordering::Acquire) != 0 {
+            idle(&mut waits, false);
+        }
+        *s.job.lock().unwrap_or_else(PoisonError::into_inner) = None;
+        if let Err(p) = mine {
+            panic::resume_unwind(p);
+        }
+        if s.panicked.swap(false, Ordering::SeqCst) {
+            panic!("a thread of the explicit loop's team panicked");
+        }
+    }
+
+    /// `f` of every item, the items handed out to the members one at a
+    /// time; the results in item order, whoever computed them.
+    pub fn map<W: Send, R: Send>(&mut self, items: Vec<W>, f: impl Fn(W) -> R + Sync) -> Vec<R> {
+        if self.workers.is_empty() || items.len() < 2 {
+            return items.into_iter().map(f).collect();
+        }
+        let slots: Vec<Mutex<(Option<W>, Option<R>)>> =
+            items.into_iter().map(|w| Mutex::new((Some(w), None))).collect();
+        let next = AtomicUsize::new(0);
+        self.run(&|| {
+            loop {
+                let i = next.fetch_add(1, Ordering::Relaxed);
+                let Some(slot) = slots.get(i) else { break };
+                let item = slot.lock().unwrap_or_else(PoisonError::into_inner).0.take();
+                if let Some(w) = item {
+                    let r = f(w);
+                    slot.lock().unwrap_or_else(PoisonError::into_inner).1 = Some(r);
+                }
+            }
+        });
+        slots
+            .into_iter()
+            .filter_map(|s| s.into_inner().unwrap_or_else(PoisonError::into_inner).1)
+            .collect()
+    }
+}
+
+impl Drop for Team {
+    fn drop(&mut self) {
+        self.shared.stop.store(true, Ordering::SeqCst);
+        for w in &self.workers {
+            w.thread().unpark();
+        }
+        for w in self.workers.drain(..) {
+            let _ = w.join();
+        }
+    }
+}
+
+/// One wait of a member for the others: spin, then yield; a worker
+/// (`park`) then parks until [`Team::run`] or the drop unparks it (both
+/// do after the change it waits for, so no wake-up is lost).
+fn idle(waits: &mut u32, park: bool) {
+    *waits = waits.saturating_add(1);
+    if *waits < SPIN {
+        core::hint::spin_loop();
+    } else if *waits < SPIN + YIELD || !park {
+        thread::yield_now();
+    } else {
+        thread::park();
+    }
+}
+
+/// A worker: runs each round's job once, until the team stops.
+fn work(s: &Shared) {
+    let mut seen = 0u64;
+    loop {
+        let mut waits = 0u32;
+        loop {
+            if s.stop.load(Ordering::Acquire) {
+                return;
+            }
+            let r = s.round.load(Ordering::Acquire);
+            if r != seen {
+                seen = r;
+                break;
+            }
+            idle(&mut waits, true);
+        }
+        let job = s
+            .job
+            .lock()
+            .unwrap_or_else(PoisonError::into_inner)
+            .as_ref()
+            .map(|j| j.0);
+        if let Some(job) = job {
+            // SAFETY: `Team::run` keeps the job alive until `pending` is
+            // zero, which needs this worker's decrement below.
+            let ok = panic::catch_unwind(AssertUnwindSafe(|| unsafe { (*job)() }));
+            if ok.is_err() {
+                s.panicked.store(true, Ordering::SeqCst);
+            }
+        }
+        s.pending.fetch_sub(1, Ordering::AcqRel);
+    }
+}
+
+/// A model's team, made when first needed with the thread count of the
+/// pool the model runs in (see [`TeamSlot::get`]); cloning a model gives
+/// the clone none.
+#[derive(Debug, Default)]
+pub struct TeamSlot(Option<(usize, Team)>);
+
+impl Clone for TeamSlot {
+    fn clone(&self) -> Self {
+        TeamSlot(None)
+    }
+}
+
+impl TeamSlot {
+    /// The team asked for with `threads` threads, made (or remade) if it
+    /// was asked for with another count. (A team whose threads could not
+    /// all be started runs with those it has.)
+    pub fn get(&mut self, threads: usize) -> &mut Team {
+        if self.0.as_ref().is_some_and(|(n, _)| *n != threads) {
+            self.0 = None;
+        }
+        &mut self.0.get_or_insert_with(|| (threads, Team::new(threads))).1
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn map_keeps_item_order_on_any_team() {
+        for threads in [1, 2, 3] {
+            let mut team = Team::new(threads);
+            for round in 0..200 {
+                let items: Vec<usize> = (0..25).collect();
+                let out = team.map(items, |i| i * i + round);
+                assert_eq!(out, (0..25).map(|i| i * i + round).collect::<Vec<_>>());
+            }
+        }
+    }
+
+    #[test]
+    fn items_with_borrows_are_written_once() {
+        let mut team = Team::new(2);
+        let mut data = vec![0u64; 1000];
+        let items: Vec<&mut [u64]> = data.chunks_mut(40).collect();
+        let sums = team.map(items, |c| {
+            for x in c.iter_mut() {
+                *x += 1;
+            }
+            c.len()
+        });
+        assert_eq!(sums.iter().sum::<usize>(), 1000);
+        assert!(data.iter().all(|x| *x == 1));
+    }
+
+    #[test]
+    fn a_worker_panic_reaches_the_caller() {
+        let mut team = Team::new(2);
+        let r = panic::catch_unwind(AssertUnwindSafe(|| {
+            team.map((0..8).collect(), |i: i32| {
+                assert!(i != 5, "item 5");
+                i
+            })
+        }));
+        assert!(r.is_err());
+        // The team still works afterwards.
+        assert_eq!(team.map(vec![1, 2, 3], |i| i + 1), vec![2, 3, 4]);
+    }
+}
