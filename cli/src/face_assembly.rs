@@ -33,6 +33,10 @@ use hfdem_kernel::{CohesiveLaw, CohesiveState, Real};
 
 use crate::cohesive::{self, Cohesive, CohesiveChunk, POINTS, SlotForces};
 use crate::explicit::{Energy, Part};
+use core::any::Any;
+
+#[cfg(target_arch = "x86_64")]
+use crate::lanes::avx2;
 use crate::lanes::{Arith, Isa, LANES, Lanes};
 use crate::scene::Integration;
 use crate::solid::{self, TetGeometry};
@@ -51,9 +55,11 @@ pub const ELEMENT_NODES: usize = 6;
 pub struct TetBlock<T> {
     /// Shape-function gradients and volumes (padding lanes: zero).
     pub geo: TetGeometry<Lanes<T>>,
-    /// `partner[f][j]`: the node across face `f` from corner `FACE[f][j]`
-    /// (the corner itself on a surface face).
-    pub partner: [[[u32; LANES]; 3]; 4],
+    /// `partner_at[f][j]`: where the node across face `f` from corner
+    /// `FACE[f][j]` (the corner itself on a surface face) starts in the
+    /// flattened displacements (3 times its index, so that the loop reads
+    /// it with no multiplication).
+    pub partner_at: [[[u32; LANES]; 3]; 4],
     /// `w K` of face `f`'s element (N/mm; 0 on a surface face).
     pub stiffness: [Lanes<T>; 4],
     /// The element's squared fast-path limit while it is elastic, -1 when
@@ -98,9 +104,10 @@ pub struct Faces<T> {
 
 impl<T: Real> Faces<T> {
     /// The face assembly of a model, if it applies: every tet has its own
-    /// four nodes in order (and there are no others), the parts start at multiples of [`LANES`]
-    /// tets, the facet rule is nodal and K1 = K2; `None` otherwise (the
-    /// model then assembles element by element).
+    /// four nodes in order (and there are no others, fewer than 2^32 / 3),
+    /// the parts start at multiples of [`LANES`] tets, the facet rule is
+    /// nodal and K1 = K2; `None` otherwise (the model then assembles
+    /// element by element).
     pub fn build(
         n_nodes: usize,
         tets: &[[u32; 4]],
@@ -116,6 +123,7 @@ impl<T: Real> Faces<T> {
             .all(|(t, n)| *n == [0, 1, 2, 3].map(|a| (4 * t + a) as u32));
         if !split
             || n_nodes != 4 * tets.len()
+            || u32::try_from(3 * n_nodes).is_err()
             || cohesive.integration != Integration::Nodal
             || p.normal_stiffness != p.shear_stiffness
             || parts.iter().any(|q| q.tets.start % LANES != 0)
@@ -137,7 +145,7 @@ impl<T: Real> Faces<T> {
                         grad: [[zero; 3]; 4],
                         volume: zero,
                     },
-                    partner: [[[0; LANES]; 3]; 4],
+                    partner_at: [[[0; LANES]; 3]; 4],
                     stiffness: [zero; 4],
                     limit2: [Lanes::splat(infinity); 4],
                     energy_stiffness: [zero; 4],
@@ -153,7 +161,7 @@ impl<T: Real> Faces<T> {
                     blk.geo.volume.0[l] = g.volume;
                     for (f, corners) in FACE.iter().enumerate() {
                         for (j, c) in corners.iter().enumerate() {
-                            blk.partner[f][j][l] = (4 * t + c) as u32;
+                            blk.partner_at[f][j][l] = (3 * (4 * t + c)) as u32;
                         }
                     }
                 }
@@ -198,7 +206,7 @@ impl<T: Real> Faces<T> {
                 let (blk, l) = (&mut blocks[t / LANES], t % LANES);
                 for (pair, c) in corners.iter().enumerate() {
                     let j = FACE[f].iter().position(|x| x == c)?;
-                    blk.partner[f][j][l] = nodes[3 * (1 - s) + pair];
+                    blk.partner_at[f][j][l] = 3 * nodes[3 * (1 - s) + pair];
                     link.pick[f][j] = (3 * s + pair) as u8;
                 }
                 blk.stiffness[f].0[l] = w * k;
@@ -208,8 +216,8 @@ impl<T: Real> Faces<T> {
         }
         let max_partner = blocks
             .iter()
-            .flat_map(|b| b.partner.as_flattened().as_flattened())
-            .fold(0, |m, p| m.max(*p));
+            .flat_map(|b| b.partner_at.as_flattened().as_flattened())
+            .fold(0, |m, p| m.max(*p / 3));
         Some(Faces {
             max_partner,
             blocks,
@@ -390,9 +398,9 @@ pub fn first_pass<T: Real>(w: PartPass<'_, T>, s: Shared<'_, T>, energy: bool, i
     }
     let _ = isa;
     if energy {
-        first_pass_body::<T, true>(w, s)
+        first_pass_body::<T, true, false>(w, s)
     } else {
-        first_pass_body::<T, false>(w, s)
+        first_pass_body::<T, false, false>(w, s)
     }
 }
 
@@ -400,12 +408,16 @@ pub fn first_pass<T: Real>(w: PartPass<'_, T>, s: Shared<'_, T>, energy: bool, i
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 fn first_pass_avx2<T: Real, const ENERGY: bool>(w: PartPass<'_, T>, s: Shared<'_, T>) -> PassResult {
-    first_pass_body::<T, ENERGY>(w, s)
+    first_pass_body::<T, ENERGY, true>(w, s)
 }
 
-/// The first pass (see [`first_pass`]).
+/// The first pass (see [`first_pass`]); `AVX2`: inlined only into
+/// [`first_pass_avx2`], so it may use [`crate::lanes::avx2`].
 #[inline(always)]
-fn first_pass_body<T: Real, const ENERGY: bool>(mut w: PartPass<'_, T>, s: Shared<'_, T>) -> PassResult {
+fn first_pass_body<T: Real, const ENERGY: bool, const AVX2: bool>(
+    mut w: PartPass<'_, T>,
+    s: Shared<'_, T>,
+) -> PassResult {
     let u = s.u;
     let n_tets = w.part.tets.len();
     let node0 = 4 * w.part.tets.start;
@@ -438,7 +450,7 @@ fn first_pass_body<T: Real, const ENERGY: bool>(mut w: PartPass<'_, T>, s: Share
                 &padded
             }
         };
-        let forces = block_forces::<T, ENERGY>(blk, own, u, lambda, mu);
+        let forces = block_forces::<T, ENERGY, AVX2>(blk, own, u, lambda, mu);
         let slow = forces.slow();
         let BlockForces {
             f,
@@ -447,28 +459,11 @@ fn first_pass_body<T: Real, const ENERGY: bool>(mut w: PartPass<'_, T>, s: Share
             ..
         } = forces;
         let local = 4 * first;
-        // The forces stored lane by lane first: whole vectors, which is
-        // what makes the compiler vectorise the arithmetic across lanes
-        // (it vectorises from the stores back), then transposed to nodes.
-        let mut lanes = [[[T::ZERO; LANES]; 3]; 4];
-        for (x, fa) in lanes.iter_mut().zip(&f) {
-            for (y, v) in x.iter_mut().zip(fa) {
-                *y = v.0;
-            }
-        }
-        let lanes = core::hint::black_box(&lanes);
-        let store = |out: &mut [[T; 3]; 4 * LANES]| {
-            for l in 0..LANES {
-                for (a, fa) in lanes.iter().enumerate() {
-                    out[4 * l + a] = [fa[0][l], fa[1][l], fa[2][l]];
-                }
-            }
-        };
         match w.force.get_mut(local..).and_then(|f| f.first_chunk_mut()) {
-            Some(out) if count == LANES => store(out),
+            Some(out) if count == LANES => store_corners::<T, AVX2>(&f, out),
             _ => {
                 let mut out = [[T::ZERO; 3]; 4 * LANES];
-                store(&mut out);
+                store_corners::<T, AVX2>(&f, &mut out);
                 for (x, y) in w.force.iter_mut().skip(local).zip(&out).take(4 * count) {
                     *x = *y;
                 }
@@ -541,28 +536,90 @@ impl<T: Real> BlockForces<T> {
     }
 }
 
+/// The block's forces (`f[a][i]`, lane `l`) written to its nodes (node
+/// `4 l + a`): a 4 x 4 transpose in AVX2 for f64, lane by lane otherwise.
+#[inline(always)]
+fn store_corners<T: Real, const AVX2: bool>(f: &[[Lanes<T>; 3]; 4], out: &mut [[T; 3]; 4 * LANES]) {
+    // Stored lane by lane first: whole vectors, which is what makes the
+    // compiler vectorise the arithmetic across lanes (it vectorises from
+    // the stores back), then transposed to nodes.
+    let mut lanes = [[Lanes([T::ZERO; LANES]); 3]; 4];
+    for (x, fa) in lanes.iter_mut().zip(f) {
+        for (y, v) in x.iter_mut().zip(fa) {
+            *y = *v;
+        }
+    }
+    let lanes = core::hint::black_box(&lanes);
+    #[cfg(target_arch = "x86_64")]
+    if AVX2 {
+        let (f, out): (&dyn Any, &mut dyn Any) = (lanes, out);
+        if let (Some(f), Some(out)) = (f.downcast_ref(), out.downcast_mut()) {
+            // SAFETY: `AVX2` code runs only where the CPU has AVX2
+            // (`first_pass` checks before it calls `first_pass_avx2`).
+            unsafe { avx2::store_corners(f, out) };
+            return;
+        }
+    }
+    for l in 0..LANES {
+        for (a, fa) in lanes.iter().enumerate() {
+            out[4 * l + a] = [fa[0].0[l], fa[1].0[l], fa[2].0[l]];
+        }
+    }
+}
+
+/// The block's own corner displacements per corner and component (lane
+/// `l` of `[a][i]`: node `4 l + a`).
+#[inline(always)]
+fn load_corners<const AVX2: bool>(own: &[[f64; 3]; 4 * LANES]) -> [[Lanes<f64>; 3]; 4] {
+    #[cfg(target_arch = "x86_64")]
+    if AVX2 {
+        // SAFETY: as in `store_corners`.
+        return unsafe { avx2::load_corners(own) };
+    }
+    core::array::from_fn(|a| core::array::from_fn(|i| Lanes(core::array::from_fn(|l| own[4 * l + a][i]))))
+}
+
+/// The jumps `u_p - u_own` from the block's corner displacements `own`
+/// to their partners (component offsets `at` in `flat`, one per lane),
+/// computed in f64 and then rounded to `T` (as the element path does: in
+/// f32, rounding u first would lose the jump to cancellation).
+///
+/// # Safety
+/// `at[l] + 3 <= flat.len()` for every lane.
+#[inline(always)]
+unsafe fn jump<T: Real, const AVX2: bool>(
+    flat: &[f64],
+    at: [u32; LANES],
+    own: &[Lanes<f64>; 3],
+) -> [Lanes<T>; 3] {
+    #[cfg(target_arch = "x86_64")]
+    if AVX2 {
+        // SAFETY: the CPU has AVX2 (as in `store_corners`); the offsets
+        // are in bounds (the caller's promise).
+        let d = unsafe { avx2::jump(flat, at, own) };
+        if let Some(d) = (&d as &dyn Any).downcast_ref::<[Lanes<T>; 3]>() {
+            return *d;
+        }
+        return d.map(|x| Lanes(x.0.map(T::from_f64)));
+    }
+    // SAFETY: the caller's promise.
+    let up = at.map(|a| unsafe { flat.get_unchecked(a as usize..a as usize + 3) });
+    core::array::from_fn(|i| Lanes(core::array::from_fn(|l| T::from_f64(up[l][i] - own[i].0[l]))))
+}
+
 /// The four tets of `blk` with own corner displacements `own` (node
 /// `4 l + a` is corner `a` of lane `l`): the internal force of each tet
 /// (`f_a = V sigma grad N_a`) plus Eq. (1) of the fast faces.
 #[inline(always)]
-fn block_forces<T: Real, const ENERGY: bool>(
+fn block_forces<T: Real, const ENERGY: bool, const AVX2: bool>(
     blk: &TetBlock<T>,
     own: &[[f64; 3]; 4 * LANES],
     u: &[[f64; 3]],
     lambda: Lanes<T>,
     mu: Lanes<T>,
 ) -> BlockForces<T> {
-    let mut ua = [[Lanes::ZERO; 3]; 4];
-    for (a, ua) in ua.iter_mut().enumerate() {
-        for (i, x) in ua.iter_mut().enumerate() {
-            *x = Lanes([
-                T::from_f64(own[a][i]),
-                T::from_f64(own[4 + a][i]),
-                T::from_f64(own[8 + a][i]),
-                T::from_f64(own[12 + a][i]),
-            ]);
-        }
-    }
+    let own = load_corners::<AVX2>(own);
+    let ua = own.map(|a| a.map(|x| Lanes(x.0.map(T::from_f64))));
     let (f, tet_energy) = solid::internal_force(&blk.geo, lambda, mu, &ua);
     let mut out = BlockForces {
         f,
@@ -570,10 +627,10 @@ fn block_forces<T: Real, const ENERGY: bool>(
         face_energy: Lanes::ZERO,
         fast: [Lanes::ZERO; 4],
     };
-    face::<T, 0, ENERGY>(blk, own, u, &mut out);
-    face::<T, 1, ENERGY>(blk, own, u, &mut out);
-    face::<T, 2, ENERGY>(blk, own, u, &mut out);
-    face::<T, 3, ENERGY>(blk, own, u, &mut out);
+    face::<T, 0, ENERGY, AVX2>(blk, &own, u, &mut out);
+    face::<T, 1, ENERGY, AVX2>(blk, &own, u, &mut out);
+    face::<T, 2, ENERGY, AVX2>(blk, &own, u, &mut out);
+    face::<T, 3, ENERGY, AVX2>(blk, &own, u, &mut out);
     out
 }
 
@@ -582,29 +639,19 @@ fn block_forces<T: Real, const ENERGY: bool>(
 /// u_own)` for each corner and its partner `p`, where the element is on
 /// the fast path; the others are marked slow.
 #[inline(always)]
-fn face<T: Real, const F: usize, const ENERGY: bool>(
+fn face<T: Real, const F: usize, const ENERGY: bool, const AVX2: bool>(
     blk: &TetBlock<T>,
-    own: &[[f64; 3]; 4 * LANES],
+    own: &[[Lanes<f64>; 3]; 4],
     u: &[[f64; 3]],
     out: &mut BlockForces<T>,
 ) {
     let corners = FACE[F];
     let mut d = [[Lanes::ZERO; 3]; 3];
+    let flat = u.as_flattened();
     for (j, dj) in d.iter_mut().enumerate() {
-        // SAFETY: every partner index of the block is below `u.len()`
-        // (checked for the whole part at the start of the pass).
-        let up = blk.partner[F][j].map(|p| unsafe { *u.get_unchecked(p as usize) });
-        // The jump in f64, then rounded to T (as the element path does:
-        // in f32, rounding u first would lose the jump to cancellation).
-        let c = corners[j];
-        for (i, dji) in dj.iter_mut().enumerate() {
-            *dji = Lanes([
-                T::from_f64(up[0][i] - own[c][i]),
-                T::from_f64(up[1][i] - own[4 + c][i]),
-                T::from_f64(up[2][i] - own[8 + c][i]),
-                T::from_f64(up[3][i] - own[12 + c][i]),
-            ]);
-        }
+        // SAFETY: every partner of the block is a node of `u` (checked
+        // for the whole part at the start of the pass).
+        *dj = unsafe { jump::<T, AVX2>(flat, blk.partner_at[F][j], &own[corners[j]]) };
     }
     let d2 = [
         d[0][0] * d[0][0] + d[0][1] * d[0][1] + d[0][2] * d[0][2],

@@ -10,6 +10,9 @@
 //! the x86-64 baseline, AVX2 in the functions compiled for it and chosen
 //! at run time ([`Isa`]).
 
+#[cfg(target_arch = "x86_64")]
+pub mod avx2;
+
 use core::ops::{Add, Mul, Sub};
 
 use hfdem_kernel::Real;

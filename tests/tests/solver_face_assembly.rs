@@ -17,8 +17,12 @@
 //! Expected: node forces equal to 1e-12 of the largest in f64 (4e-6 in
 //! f32: the two paths round the jumps differently), energies to 1e-12
 //! (f32: 1e-5) relative, the same damage in every element; SSE2 against
-//! AVX2: bitwise equal forces. A face given the wrong partner, sign or
-//! stiffness fails the comparison by O(1).
+//! AVX2: bitwise equal forces, energies, displacements and velocities, in
+//! f64 and f32, with energies and in the fused step, at jumps that keep
+//! every element on the fast path and at jumps that send them all to the
+//! kernel. A face given the wrong partner, sign or stiffness fails the
+//! comparison by O(1); an AVX2 gather that reads the wrong component
+//! fails the bitwise one.
 
 use hfdem::explicit::Model;
 use hfdem::insertion::insert;
@@ -106,6 +110,33 @@ fn faces_match_elements_f32() {
     compare(&mut case2().cast::<f32>().unwrap(), 1e-6, 1e-6);
 }
 
+/// Steps `models` (one per ISA, the same state) three times, each a
+/// force evaluation with energies, a node update, then a fused step, and
+/// checks every model against the first bitwise.
+fn isas_agree<T: Real>(models: &mut [Model<T>], isas: &[Isa]) {
+    let bits = |m: &Model<T>| {
+        let f: Vec<[f64; 3]> = m.force.iter().map(|f| f.map(T::to_f64)).collect();
+        (f, m.u.clone(), m.v.clone())
+    };
+    for _ in 0..3 {
+        let (first, rest) = models.split_first_mut().unwrap();
+        let (ea, _) = first.compute_forces(true);
+        for (m, isa) in rest.iter_mut().zip(&isas[1..]) {
+            let (eb, _) = m.compute_forces(true);
+            assert_eq!(ea, eb, "{isa:?}");
+            assert!(bits(first) == bits(m), "{isa:?}");
+        }
+        for m in models.iter_mut() {
+            m.advance(1e-9, 1.0);
+            m.forces_then_advance(1e-9, 1.0);
+        }
+        let (first, rest) = models.split_first().unwrap();
+        for (m, isa) in rest.iter().zip(&isas[1..]) {
+            assert!(bits(first) == bits(m), "{isa:?}, fused step");
+        }
+    }
+}
+
 #[test]
 fn sse2_and_avx2_loops_agree_bitwise() {
     let isas: Vec<Isa> = [Isa::Baseline, Isa::Avx2]
@@ -116,38 +147,25 @@ fn sse2_and_avx2_loops_agree_bitwise() {
         eprintln!("only the baseline loop runs on this CPU");
         return;
     }
-    let mut base = case2();
-    let r = field(base.x0.len());
+    let case2 = case2();
+    let r = field(case2.x0.len());
     let scene = Scene::default();
     let failure = 2.0 * scene.cohesive.normal_toughness / scene.cohesive.normal_strength;
-    for (ui, r) in base.u.iter_mut().zip(&r) {
-        *ui = r.map(|c| c * 0.3 * failure);
+    fn with_isa<T: Real>(mut m: Model<T>, isa: Isa) -> Model<T> {
+        m.faces.as_mut().unwrap().isa = isa;
+        m
     }
-    let mut models: Vec<Model> = isas
-        .iter()
-        .map(|isa| {
-            let mut m = base.clone();
-            m.faces.as_mut().unwrap().isa = *isa;
-            m
-        })
-        .collect();
-    for _ in 0..3 {
-        let (first, rest) = models.split_first_mut().unwrap();
-        let (ea, _) = first.compute_forces(true);
-        for (m, isa) in rest.iter_mut().zip(&isas[1..]) {
-            let (eb, _) = m.compute_forces(true);
-            assert_eq!(ea, eb, "{isa:?}");
-            assert!(
-                first
-                    .force
-                    .iter()
-                    .zip(&m.force)
-                    .all(|(a, b)| a.map(f64::to_bits) == b.map(f64::to_bits)),
-                "{isa:?}"
-            );
+    // Small jumps keep every element on the fast path, large ones send
+    // them all to the kernel.
+    for scale in [1e-4, 0.3] {
+        let mut base = case2.clone();
+        for (ui, r) in base.u.iter_mut().zip(&r) {
+            *ui = r.map(|c| c * scale * failure);
         }
-        for m in models.iter_mut() {
-            m.advance(1e-9, 1.0);
-        }
+        let mut f64s: Vec<Model> = isas.iter().map(|i| with_isa(base.clone(), *i)).collect();
+        isas_agree(&mut f64s, &isas);
+        let f32 = base.cast::<f32>().unwrap();
+        let mut f32s: Vec<Model<f32>> = isas.iter().map(|i| with_isa(f32.clone(), *i)).collect();
+        isas_agree(&mut f32s, &isas);
     }
 }
