@@ -10,12 +10,24 @@
 //! Expected: damage never decreases and stays in [0, 1]; tractions finite;
 //! in opening, (t_n/s)^2 + (t_s/(s tau_0/sigma_0))^2 <= 1 + 1e-9 (the onset
 //! surface of the facet); dissipated energy never decreases; the work done
-//! equals recoverable plus dissipated energy to 1e-3 relative; under
-//! proportional loading the dissipated energy equals the Eq. (5)
-//! toughness G1 + Gs.
+//! equals recoverable plus dissipated energy to 1e-3 relative at 10^5
+//! increments, and its error falls at least fivefold from 10^4 to 10^5
+//! increments (unless already below 1e-6, where second-order and
+//! round-off terms of the test's own integral are of its size); under proportional loading the
+//! dissipated energy equals the Eq. (5) toughness G1 + Gs at any step.
+//!
+//! Why the balance converges rather than holds exactly: the kernel
+//! dissipates the radial part of the damage growth exactly, but the part
+//! due to a change of mode mix as `Y dD` at the step's end opening, a
+//! first-order rule in the increment. A non-proportional history that
+//! proptest found (kept in `law_properties.proptest-regressions`: K1 =
+//! 1e6, s = 0.73 x the limit, a path turning from mostly shear to mixed
+//! and back to zero) errs by 1.6e-3 at 10^4 increments, 1.6e-4 at 10^5
+//! and 1.6e-5 at 10^6, while the work integral itself is converged.
 
 use hfdem_kernel::{CohesiveLaw, CohesiveState, LawParams, Opening, Softening, Traction};
 use proptest::prelude::*;
+use proptest::test_runner::TestCaseError;
 
 /// Random valid laws and a facet strength of `fraction` x the law's limit.
 fn law_strategy(fraction: core::ops::Range<f64>) -> impl Strategy<Value = (CohesiveLaw<f64>, f64)> {
@@ -65,55 +77,85 @@ fn norm2(t: &Traction<f64>) -> (f64, f64) {
     (t.normal, (t.shear1 * t.shear1 + t.shear2 * t.shear2).sqrt())
 }
 
+/// Energy account of one history: the work done (trapezoidal rule over
+/// the increments), the recoverable energy at the end and the dissipated
+/// energy, after checking the pointwise invariants at every increment.
+fn history(
+    law: &CohesiveLaw<f64>,
+    s: f64,
+    waypoints: &[[f64; 3]],
+    increments: usize,
+) -> Result<(f64, f64, f64), TestCaseError> {
+    let p = law.params();
+    let tau = s * p.shear_strength / p.normal_strength;
+    // Waypoints in units of the smallest pure-mode final opening of the
+    // facet, so that the increments resolve onset and softening in every
+    // mode.
+    let scale = (2.0 * p.normal_toughness / s).min(2.0 * p.shear_toughness / tau);
+    let steps = increments / waypoints.len();
+    let mut state = CohesiveState::default();
+    let mut prev_o = Opening::default();
+    let mut prev_t = Traction::default();
+    let mut work = 0.0;
+    for w in waypoints {
+        let target = Opening {
+            normal: w[0] * scale,
+            shear1: w[1] * scale,
+            shear2: w[2] * scale,
+        };
+        let start = prev_o;
+        for i in 1..=steps {
+            let f = i as f64 / steps as f64;
+            let o = Opening {
+                normal: start.normal + f * (target.normal - start.normal),
+                shear1: start.shear1 + f * (target.shear1 - start.shear1),
+                shear2: start.shear2 + f * (target.shear2 - start.shear2),
+            };
+            let up = law.update(s, &state, &o);
+            let (n, t) = (up.state, up.traction);
+            prop_assert!(n.damage >= state.damage && (0.0..=1.0).contains(&n.damage));
+            prop_assert!(n.dissipated >= state.dissipated);
+            prop_assert!(t.normal.is_finite() && t.shear1.is_finite() && t.shear2.is_finite());
+            if o.normal >= 0.0 {
+                let (tn, ts) = norm2(&t);
+                let f = (tn / s).powi(2) + (ts / tau).powi(2);
+                prop_assert!(f <= 1.0 + 1e-9, "outside onset surface: {f}");
+            }
+            work += 0.5 * (prev_t.normal + t.normal) * (o.normal - prev_o.normal)
+                + 0.5 * (prev_t.shear1 + t.shear1) * (o.shear1 - prev_o.shear1)
+                + 0.5 * (prev_t.shear2 + t.shear2) * (o.shear2 - prev_o.shear2);
+            state = n;
+            prev_o = o;
+            prev_t = t;
+        }
+    }
+    Ok((
+        work,
+        law.recoverable_energy(state.damage, &prev_o),
+        state.dissipated,
+    ))
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 64, .. ProptestConfig::default() })]
 
     #[test]
     fn random_histories_keep_invariants(((law, s), waypoints) in history_strategy()) {
         let p = law.params();
-        let tau = s * p.shear_strength / p.normal_strength;
-        // Waypoints in units of the smallest pure-mode final opening of the
-        // facet, so that the 10^4 increments resolve onset and softening in
-        // every mode (the test's trapezoidal work integral needs that; the
-        // kernel's dissipation is exact at any step size).
-        let scale = (2.0 * p.normal_toughness / s).min(2.0 * p.shear_toughness / tau);
-        let steps = 10_000 / waypoints.len();
-        let mut state = CohesiveState::default();
-        let mut prev_o = Opening::default();
-        let mut prev_t = Traction::default();
-        let mut work = 0.0;
-        for w in &waypoints {
-            let target = Opening { normal: w[0] * scale, shear1: w[1] * scale, shear2: w[2] * scale };
-            let start = prev_o;
-            for i in 1..=steps {
-                let f = i as f64 / steps as f64;
-                let o = Opening {
-                    normal: start.normal + f * (target.normal - start.normal),
-                    shear1: start.shear1 + f * (target.shear1 - start.shear1),
-                    shear2: start.shear2 + f * (target.shear2 - start.shear2),
-                };
-                let up = law.update(s, &state, &o);
-                let (n, t) = (up.state, up.traction);
-                prop_assert!(n.damage >= state.damage && (0.0..=1.0).contains(&n.damage));
-                prop_assert!(n.dissipated >= state.dissipated);
-                prop_assert!(t.normal.is_finite() && t.shear1.is_finite() && t.shear2.is_finite());
-                if o.normal >= 0.0 {
-                    let (tn, ts) = norm2(&t);
-                    let f = (tn / s).powi(2) + (ts / tau).powi(2);
-                    prop_assert!(f <= 1.0 + 1e-9, "outside onset surface: {f}");
-                }
-                work += 0.5 * (prev_t.normal + t.normal) * (o.normal - prev_o.normal)
-                    + 0.5 * (prev_t.shear1 + t.shear1) * (o.shear1 - prev_o.shear1)
-                    + 0.5 * (prev_t.shear2 + t.shear2) * (o.shear2 - prev_o.shear2);
-                state = n;
-                prev_o = o;
-                prev_t = t;
-            }
-        }
-        let stored = law.recoverable_energy(state.damage, &prev_o);
-        let balance = work - stored - state.dissipated;
-        let size = work.abs().max(stored + state.dissipated).max(1e-3 * p.normal_toughness);
-        prop_assert!(balance.abs() <= 1e-3 * size, "work {work}, stored {stored}, dissipated {}", state.dissipated);
+        // The error of the balance, relative: at 10^4 increments, and at
+        // 10^5, where a first-order account (the mode-change part, see
+        // the module docs) must have cut it about tenfold.
+        let error = |(work, stored, dissipated): (f64, f64, f64)| {
+            let size = f64::abs(work).max(stored + dissipated).max(1e-3 * p.normal_toughness);
+            (work - stored - dissipated).abs() / size
+        };
+        let coarse = error(history(&law, s, &waypoints, 10_000)?);
+        let fine = error(history(&law, s, &waypoints, 100_000)?);
+        prop_assert!(fine <= 1e-3, "balance error {fine} at 10^5 increments ({coarse} at 10^4)");
+        prop_assert!(
+            fine <= 0.2 * coarse || fine <= 1e-6,
+            "balance error {fine} at 10^5 increments, {coarse} at 10^4: not converging"
+        );
     }
 
     #[test]
