@@ -537,7 +537,7 @@ impl<T: Real> BlockForces<T> {
 }
 
 /// The block's forces (`f[a][i]`, lane `l`) written to its nodes (node
-/// `4 l + a`): a 4 x 4 transpose in AVX2 for f64, lane by lane otherwise.
+/// `4 l + a`): 4 x 4 transposes in AVX2, lane by lane otherwise.
 #[inline(always)]
 fn store_corners<T: Real, const AVX2: bool>(f: &[[Lanes<T>; 3]; 4], out: &mut [[T; 3]; 4 * LANES]) {
     // Stored lane by lane first: whole vectors, which is what makes the
@@ -557,6 +557,11 @@ fn store_corners<T: Real, const AVX2: bool>(f: &[[Lanes<T>; 3]; 4], out: &mut [[
             // SAFETY: `AVX2` code runs only where the CPU has AVX2
             // (`first_pass` checks before it calls `first_pass_avx2`).
             unsafe { avx2::store_corners(f, out) };
+            return;
+        }
+        if let (Some(f), Some(out)) = (f.downcast_ref(), out.downcast_mut()) {
+            // SAFETY: as above.
+            unsafe { avx2::store_corners_f32(f, out) };
             return;
         }
     }

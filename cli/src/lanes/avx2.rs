@@ -9,7 +9,8 @@
 //! checking the CPU has it ([`super::Isa::available`]).
 
 use core::arch::x86_64::{
-    __m256d, _mm_load_sd, _mm_loadh_pd, _mm_loadu_pd, _mm256_castpd128_pd256, _mm256_insertf128_pd,
+    __m128, __m256d, _mm_load_sd, _mm_loadh_pd, _mm_loadu_pd, _mm_loadu_ps, _mm_movehl_ps, _mm_movelh_ps,
+    _mm_storeu_ps, _mm_unpackhi_ps, _mm_unpacklo_ps, _mm256_castpd128_pd256, _mm256_insertf128_pd,
     _mm256_loadu_pd, _mm256_permute2f128_pd, _mm256_storeu_pd, _mm256_sub_pd, _mm256_unpackhi_pd,
     _mm256_unpacklo_pd,
 };
@@ -95,6 +96,37 @@ pub fn store_corners(values: &Corners, nodes: &mut BlockNodes) {
     }
 }
 
+/// [`store_corners`] for f32 forces.
+///
+/// # Safety
+/// The CPU has AVX2.
+#[inline]
+#[target_feature(enable = "avx2")]
+pub fn store_corners_f32(values: &[[Lanes<f32>; 3]; 4], nodes: &mut [[f32; 3]; 4 * LANES]) {
+    let flat = nodes.as_flattened_mut();
+    for g in 0..3 {
+        let c: [__m128; 4] = core::array::from_fn(|k| {
+            let c = 4 * g + k;
+            // SAFETY: four f32.
+            unsafe { _mm_loadu_ps(values[c / 3][c % 3].0.as_ptr()) }
+        });
+        let t0 = _mm_unpacklo_ps(c[0], c[1]);
+        let t1 = _mm_unpacklo_ps(c[2], c[3]);
+        let t2 = _mm_unpackhi_ps(c[0], c[1]);
+        let t3 = _mm_unpackhi_ps(c[2], c[3]);
+        let rows = [
+            _mm_movelh_ps(t0, t1),
+            _mm_movehl_ps(t1, t0),
+            _mm_movelh_ps(t2, t3),
+            _mm_movehl_ps(t3, t2),
+        ];
+        for (l, row) in rows.into_iter().enumerate() {
+            // SAFETY: 12 l + 4 g + 3 <= 47 < 48 = flat.len().
+            unsafe { _mm_storeu_ps(flat.as_mut_ptr().add(12 * l + 4 * g), row) };
+        }
+    }
+}
+
 /// The node at component offset `at[l]` of `flat` (three times the node
 /// index in the `[[f64; 3]]` it flattens) in lane `l`, minus `own`: the
 /// jump to a partner node, per component.
@@ -141,6 +173,11 @@ mod tests {
         // SAFETY: as above.
         unsafe { store_corners(&corners, &mut back) };
         assert_eq!(back, nodes);
+        let narrow = corners.map(|a| a.map(|x| Lanes(x.0.map(|v| v as f32))));
+        let mut back32 = [[0.0f32; 3]; 4 * LANES];
+        // SAFETY: as above.
+        unsafe { store_corners_f32(&narrow, &mut back32) };
+        assert_eq!(back32, nodes.map(|n| n.map(|v| v as f32)));
         let u: Vec<[f64; 3]> = (0..9)
             .map(|n| [0, 1, 2].map(|i| (n * n + 7 * i) as f64))
             .collect();
