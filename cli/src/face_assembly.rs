@@ -486,6 +486,12 @@ fn first_pass_body<T: Real, const ENERGY: bool, const AVX2: bool>(
                 }
             }
         }
+        let bits_out = w.slow.get_mut(first..).and_then(|b| b.first_chunk_mut::<LANES>());
+        if let (Some(bits_out), true) = (bits_out, slow == [0; LANES]) {
+            // The common case: no slow face in the block.
+            *bits_out = slow;
+            continue;
+        }
         for (l, bits) in slow.iter().enumerate().take(count) {
             let t = first + l;
             if let Some(x) = w.slow.get_mut(t) {
