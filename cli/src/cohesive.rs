@@ -177,6 +177,18 @@ pub fn forces<T: Real>(
     law: &CohesiveLaw<T>,
     chunk: CohesiveChunk<'_, T>,
     u: &[[f64; 3]],
+    force: impl Scatter<T>,
+    energy: bool,
+) -> (CohesiveEnergy, CohesiveCounts) {
+    forces_by::<T, BLOCK>(law, chunk, u, force, energy)
+}
+
+/// [`forces`] with kernel batches of `B` elements (its scratch arrays are
+/// zeroed once per call: `B = 1` for a call on one element).
+pub fn forces_by<T: Real, const B: usize>(
+    law: &CohesiveLaw<T>,
+    chunk: CohesiveChunk<'_, T>,
+    u: &[[f64; 3]],
     mut force: impl Scatter<T>,
     energy: bool,
 ) -> (CohesiveEnergy, CohesiveCounts) {
@@ -189,15 +201,22 @@ pub fn forces<T: Real>(
     let n = chunk.nodes.len();
     let mut start = 0;
     // Scratch for the elements that need the kernel.
-    let mut slow = [0usize; BLOCK];
-    let mut frames = [Frame::default(); BLOCK];
-    let mut strength = [T::ZERO; BLOCK * POINTS];
-    let mut opening = [Opening::default(); BLOCK * POINTS];
-    let mut old = [CohesiveState::default(); BLOCK * POINTS];
-    let mut new = [CohesiveState::default(); BLOCK * POINTS];
-    let mut traction = [Traction::default(); BLOCK * POINTS];
+    const { assert!(B > 0, "batches of at least one element") };
+    let mut slow = [0usize; B];
+    let mut frames = [Frame::default(); B];
+    let mut strength = [[T::ZERO; POINTS]; B];
+    let mut opening = [[Opening::default(); POINTS]; B];
+    let mut old = [[CohesiveState::default(); POINTS]; B];
+    let mut new = [[CohesiveState::default(); POINTS]; B];
+    let mut traction = [[Traction::default(); POINTS]; B];
+    let (strength, opening) = (strength.as_flattened_mut(), opening.as_flattened_mut());
+    let (old, new, traction) = (
+        old.as_flattened_mut(),
+        new.as_flattened_mut(),
+        traction.as_flattened_mut(),
+    );
     while start < n {
-        let end = (start + BLOCK).min(n);
+        let end = (start + B).min(n);
         let mut n_slow = 0;
         for e in start..end {
             let nodes = &chunk.nodes[e];

@@ -719,7 +719,7 @@ fn slow_element<T: Real>(
         limit2: &c.limit2[e..e + 1],
         integration: Integration::Nodal,
     };
-    let (en, counts) = cohesive::forces(s.law, chunk, s.u, SlotForces { f: forces }, energy);
+    let (en, counts) = cohesive::forces_by::<T, 1>(s.law, chunk, s.u, SlotForces { f: forces }, energy);
     out.energy.cohesive += en.elastic;
     out.energy.dissipated += en.dissipated;
     out.rejected += counts.rejected;
