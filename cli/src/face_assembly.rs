@@ -289,7 +289,7 @@ impl NodeUpdate<'_> {
     /// by the caller afterwards). A tet's four nodes at a time, as twelve
     /// components in three [`Lanes`], so that the compiler vectorises it.
     #[inline(always)]
-    fn apply<T: Real>(&mut self, nodes: core::ops::Range<usize>, force: &[[T; 3]]) {
+    fn apply<T: Real, const AVX2: bool>(&mut self, nodes: core::ops::Range<usize>, force: &[[T; 3]]) {
         let (Some(u), Some(v), Some(im), Some(un), Some(f)) = (
             self.u.get(nodes.clone()),
             self.v.get_mut(nodes.clone()),
@@ -309,10 +309,10 @@ impl NodeUpdate<'_> {
             // Components 4k .. 4k + 4 of the twelve (node = component / 3).
             let (u, v) = (u.as_flattened(), v.as_flattened_mut());
             let (un, f) = (un.as_flattened_mut(), f.as_flattened());
-            for k in 0..3 {
+            let im: [Lanes<f64>; 3] = spread_nodes::<AVX2>(im);
+            for (k, im) in im.into_iter().enumerate() {
                 let lanes = |x: &[f64]| Lanes(core::array::from_fn(|l| x[4 * k + l]));
                 let f = Lanes(core::array::from_fn(|l| f[4 * k + l].to_f64()));
-                let im = Lanes(core::array::from_fn(|l| im[(4 * k + l) / 3]));
                 let vk = lanes(v) - dt * f * im;
                 let uk = lanes(u) + dt * vk;
                 v[4 * k..4 * k + 4].copy_from_slice(&vk.0);
@@ -477,11 +477,11 @@ fn first_pass_body<T: Real, const ENERGY: bool, const AVX2: bool>(
         // nodes now; the others in the second pass.
         if let Some(up) = w.update.as_mut() {
             if slow == [0; LANES] {
-                up.apply(local..local + 4 * count, w.force);
+                up.apply::<T, AVX2>(local..local + 4 * count, w.force);
             } else {
                 for (l, bits) in slow.iter().enumerate().take(count) {
                     if *bits == 0 {
-                        up.apply(local + 4 * l..local + 4 * l + 4, w.force);
+                        up.apply::<T, AVX2>(local + 4 * l..local + 4 * l + 4, w.force);
                     }
                 }
             }
@@ -576,6 +576,18 @@ fn store_corners<T: Real, const AVX2: bool>(f: &[[Lanes<T>; 3]; 4], out: &mut [[
             out[4 * l + a] = [fa[0].0[l], fa[1].0[l], fa[2].0[l]];
         }
     }
+}
+
+/// A tet's four inverse masses over its twelve components, as the three
+/// vectors of components `4 k .. 4 k + 4` (component `c` is node `c / 3`'s).
+#[inline(always)]
+fn spread_nodes<const AVX2: bool>(im: &[f64]) -> [Lanes<f64>; 3] {
+    #[cfg(target_arch = "x86_64")]
+    if let (true, Some(m)) = (AVX2, im.first_chunk()) {
+        // SAFETY: as in `store_corners`.
+        return unsafe { avx2::spread_nodes(m) };
+    }
+    core::array::from_fn(|k| Lanes(core::array::from_fn(|l| im[(4 * k + l) / 3])))
 }
 
 /// The block's own corner displacements per corner and component (lane
@@ -751,7 +763,18 @@ pub fn second_pass<T: Real>(
     elastic: &[bool],
     limit2: &[T],
 ) {
-    for (t, (bits, link)) in w.slow.iter().zip(w.links).enumerate() {
+    // The slow tets, found eight slow-bit bytes at a time (few are set).
+    let (groups, _) = w.slow.as_chunks::<8>();
+    let candidates = groups
+        .iter()
+        .enumerate()
+        .filter(|(_, g)| u64::from_ne_bytes(**g) != 0)
+        .flat_map(|(i, _)| 8 * i..8 * i + 8)
+        .chain(8 * groups.len()..w.slow.len());
+    for t in candidates {
+        let (Some(bits), Some(link)) = (w.slow.get(t), w.links.get(t)) else {
+            continue;
+        };
         if *bits == 0 {
             continue;
         }
@@ -777,7 +800,7 @@ pub fn second_pass<T: Real>(
             }
         }
         if let Some(up) = w.update.as_mut() {
-            up.apply(4 * t..4 * t + 4, w.force);
+            up.apply::<T, false>(4 * t..4 * t + 4, w.force);
         }
     }
 }

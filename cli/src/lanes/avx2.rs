@@ -11,8 +11,8 @@
 use core::arch::x86_64::{
     __m128, __m256d, _mm_load_sd, _mm_loadh_pd, _mm_loadu_pd, _mm_loadu_ps, _mm_movehl_ps, _mm_movelh_ps,
     _mm_storeu_ps, _mm_unpackhi_ps, _mm_unpacklo_ps, _mm256_castpd128_pd256, _mm256_insertf128_pd,
-    _mm256_loadu_pd, _mm256_permute2f128_pd, _mm256_storeu_pd, _mm256_sub_pd, _mm256_unpackhi_pd,
-    _mm256_unpacklo_pd,
+    _mm256_loadu_pd, _mm256_permute2f128_pd, _mm256_permute4x64_pd, _mm256_storeu_pd, _mm256_sub_pd,
+    _mm256_unpackhi_pd, _mm256_unpacklo_pd,
 };
 
 use super::{LANES, Lanes};
@@ -127,6 +127,24 @@ pub fn store_corners_f32(values: &[[Lanes<f32>; 3]; 4], nodes: &mut [[f32; 3]; 4
     }
 }
 
+/// A tet's four inverse masses spread over its twelve components (three
+/// per node), as the three vectors of components `4 k .. 4 k + 4`.
+///
+/// # Safety
+/// The CPU has AVX2.
+#[inline]
+#[target_feature(enable = "avx2")]
+pub fn spread_nodes(m: &[f64; 4]) -> [Lanes<f64>; 3] {
+    // SAFETY: four f64.
+    let m = unsafe { _mm256_loadu_pd(m.as_ptr()) };
+    // Nodes 0 0 0 1, 1 1 2 2, 2 3 3 3 (two bits per lane, lane 0 lowest).
+    [
+        lanes(_mm256_permute4x64_pd::<0b01_00_00_00>(m)),
+        lanes(_mm256_permute4x64_pd::<0b10_10_01_01>(m)),
+        lanes(_mm256_permute4x64_pd::<0b11_11_11_10>(m)),
+    ]
+}
+
 /// The node at component offset `at[l]` of `flat` (three times the node
 /// index in the `[[f64; 3]]` it flattens) in lane `l`, minus `own`: the
 /// jump to a partner node, per component.
@@ -178,6 +196,12 @@ mod tests {
         // SAFETY: as above.
         unsafe { store_corners_f32(&narrow, &mut back32) };
         assert_eq!(back32, nodes.map(|n| n.map(|v| v as f32)));
+        let m = [1.0, 2.0, 3.0, 4.0];
+        // SAFETY: as above.
+        let spread = unsafe { spread_nodes(&m) };
+        for c in 0..12 {
+            assert_eq!(spread[c / 4].0[c % 4], m[c / 3]);
+        }
         let u: Vec<[f64; 3]> = (0..9)
             .map(|n| [0, 1, 2].map(|i| (n * n + 7 * i) as f64))
             .collect();
