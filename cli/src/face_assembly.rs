@@ -29,12 +29,12 @@
 //! the scalar formula's, so the SSE2 and the AVX2 builds of the loop
 //! ([`Isa`]) give bitwise the same forces.
 
+use core::any::Any;
+
 use hfdem_kernel::{CohesiveLaw, CohesiveState, Real};
 
 use crate::cohesive::{self, Cohesive, CohesiveChunk, POINTS, SlotForces};
 use crate::explicit::{Energy, Part};
-use core::any::Any;
-
 #[cfg(target_arch = "x86_64")]
 use crate::lanes::avx2;
 use crate::lanes::{Arith, Isa, LANES, Lanes};
@@ -452,6 +452,8 @@ fn first_pass_body<T: Real, const ENERGY: bool, const AVX2: bool>(
         };
         let forces = block_forces::<T, ENERGY, AVX2>(blk, own, u, lambda, mu);
         let slow = forces.slow();
+        // The common case: no slow face in the block.
+        let all_fast = slow == [0; LANES];
         let BlockForces {
             f,
             tet_energy,
@@ -476,7 +478,7 @@ fn first_pass_body<T: Real, const ENERGY: bool, const AVX2: bool>(
         // The tets whose forces are complete (no slow face) update their
         // nodes now; the others in the second pass.
         if let Some(up) = w.update.as_mut() {
-            if slow == [0; LANES] {
+            if all_fast {
                 up.apply::<T, AVX2>(local..local + 4 * count, w.force);
             } else {
                 for (l, bits) in slow.iter().enumerate().take(count) {
@@ -486,10 +488,8 @@ fn first_pass_body<T: Real, const ENERGY: bool, const AVX2: bool>(
                 }
             }
         }
-        let bits_out = w.slow.get_mut(first..).and_then(|b| b.first_chunk_mut::<LANES>());
-        if let (Some(bits_out), true) = (bits_out, slow == [0; LANES]) {
-            // The common case: no slow face in the block.
-            *bits_out = slow;
+        if let (true, Some(bits_out)) = (all_fast, w.slow.get_mut(first..first + LANES)) {
+            bits_out.copy_from_slice(&slow);
             continue;
         }
         for (l, bits) in slow.iter().enumerate().take(count) {
