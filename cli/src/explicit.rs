@@ -830,20 +830,23 @@ impl<T: Real> Model<T> {
                 let blocks = split_front(&mut blocks_rest, part.tets.len().div_ceil(LANES));
                 let force = split_front(&mut force_rest, part.nodes.len());
                 let nodes = nodes_rest.split_front(part.nodes.len());
-                if r.slow_tets > 0 {
-                    finish.push(PartFinish {
-                        part,
-                        blocks,
-                        links: &faces.links[part.tets.clone()],
-                        slow: &faces.slow[part.tets.clone()],
-                        force,
-                        update: update.map(|dt| nodes.update(dt)),
-                    });
-                }
+                // Every part an item (none where nothing is slow), so that
+                // each stays with its team member's home range.
+                finish.push((r.slow_tets > 0).then(|| PartFinish {
+                    part,
+                    blocks,
+                    links: &faces.links[part.tets.clone()],
+                    slow: &faces.slow[part.tets.clone()],
+                    force,
+                    update: update.map(|dt| nodes.update(dt)),
+                }));
             }
             let (element_forces, elastic, limit2) = (&faces.element_forces, &c.elastic, &c.limit2);
-            let second =
-                |w: PartFinish<'_, T>| face_assembly::second_pass(w, element_forces, elastic, limit2);
+            let second = |w: Option<PartFinish<'_, T>>| {
+                if let Some(w) = w {
+                    face_assembly::second_pass(w, element_forces, elastic, limit2);
+                }
+            };
             match team.as_mut() {
                 Some(team) => {
                     team.map(finish, second);

@@ -11,6 +11,14 @@
 //! whole items (the model's parts) and returns their results in item
 //! order, so the results are bitwise those of a serial loop on any number
 //! of threads.
+//!
+//! Each member has a home range of the items (member `m` of `n`: items
+//! `m len / n .. (m + 1) len / n`) and takes its own first, then helps
+//! the others with what is left of theirs. A part then stays on one core
+//! from step to step while the load is even (its nodes, written in one
+//! step, are read in the next from that core's cache, not fetched from
+//! the other core's), and a member whose home is cheaper (no damage
+//! there) still shares the rest.
 
 use std::panic::{self, AssertUnwindSafe};
 use std::sync::atomic::{AtomicBool, AtomicU64, AtomicUsize, Ordering};
@@ -23,8 +31,9 @@ const SPIN: u32 = 1 << 12;
 /// Yields of an idle worker before it parks.
 const YIELD: u32 = 1 << 10;
 
-/// A job: what every member runs once per [`Team::run`].
-type Job = dyn Fn() + Sync;
+/// A job: what every member runs once per [`Team::run`], given the
+/// member's index (0: the caller).
+type Job = dyn Fn(usize) + Sync;
 
 /// The job of the current round, its lifetime erased (see [`Team::run`]).
 struct JobRef(*const Job);
@@ -74,7 +83,7 @@ impl Team {
                 let s = Arc::clone(&shared);
                 thread::Builder::new()
                     .name(format!("hfdem-team-{i}"))
-                    .spawn(move || work(&s))
+                    .spawn(move || work(&s, i))
                     .ok()
             })
             .collect();
@@ -86,11 +95,12 @@ impl Team {
         self.workers.len() + 1
     }
 
-    /// Runs `job` once on every member, the caller included, and returns
-    /// when all have finished. A panic in any member is resumed here.
-    pub fn run(&mut self, job: &(dyn Fn() + Sync)) {
+    /// Runs `job` once on every member, the caller included, each given
+    /// its index (the caller 0, the workers 1..), and returns when all
+    /// have finished. A panic in any member is resumed here.
+    pub fn run(&mut self, job: &(dyn Fn(usize) + Sync)) {
         if self.workers.is_empty() {
-            job();
+            job(0);
             return;
         }
         let s = &*self.shared;
@@ -100,14 +110,14 @@ impl Team {
         // `pending` is back to zero and the pointer is cleared, so `job`
         // outlives every use. `&mut self` keeps rounds from overlapping.
         let erased: *const Job =
-            unsafe { core::mem::transmute::<*const (dyn Fn() + Sync + '_), *const Job>(job) };
+            unsafe { core::mem::transmute::<*const (dyn Fn(usize) + Sync + '_), *const Job>(job) };
         *s.job.lock().unwrap_or_else(PoisonError::into_inner) = Some(JobRef(erased));
         s.pending.store(self.workers.len(), Ordering::SeqCst);
         s.round.fetch_add(1, Ordering::SeqCst);
         for w in &self.workers {
             w.thread().unpark();
         }
-        let mine = panic::catch_unwind(AssertUnwindSafe(job));
+        let mine = panic::catch_unwind(AssertUnwindSafe(|| job(0)));
         let mut waits = 0u32;
         while s.pending.load(Ordering::Acquire) != 0 {
             idle(&mut waits, false);
@@ -122,22 +132,32 @@ impl Team {
     }
 
     /// `f` of every item, the items handed out to the members one at a
-    /// time; the results in item order, whoever computed them.
+    /// time, each member's home range first (see the module docs); the
+    /// results in item order, whoever computed them.
     pub fn map<W: Send, R: Send>(&mut self, items: Vec<W>, f: impl Fn(W) -> R + Sync) -> Vec<R> {
         if self.workers.is_empty() || items.len() < 2 {
             return items.into_iter().map(f).collect();
         }
         let slots: Vec<Mutex<(Option<W>, Option<R>)>> =
             items.into_iter().map(|w| Mutex::new((Some(w), None))).collect();
-        let next = AtomicUsize::new(0);
-        self.run(&|| {
-            loop {
-                let i = next.fetch_add(1, Ordering::Relaxed);
-                let Some(slot) = slots.get(i) else { break };
-                let item = slot.lock().unwrap_or_else(PoisonError::into_inner).0.take();
-                if let Some(w) = item {
-                    let r = f(w);
-                    slot.lock().unwrap_or_else(PoisonError::into_inner).1 = Some(r);
+        let members = self.threads();
+        let home = |m: usize| m * slots.len() / members;
+        // Next unclaimed item of each member's home range.
+        let next: Vec<AtomicUsize> = (0..members).map(|m| AtomicUsize::new(home(m))).collect();
+        self.run(&|me| {
+            for k in 0..members {
+                let m = (me + k) % members;
+                loop {
+                    let i = next[m].fetch_add(1, Ordering::Relaxed);
+                    if i >= home(m + 1) {
+                        break;
+                    }
+                    let Some(slot) = slots.get(i) else { break };
+                    let item = slot.lock().unwrap_or_else(PoisonError::into_inner).0.take();
+                    if let Some(w) = item {
+                        let r = f(w);
+                        slot.lock().unwrap_or_else(PoisonError::into_inner).1 = Some(r);
+                    }
                 }
             }
         });
@@ -174,8 +194,8 @@ fn idle(waits: &mut u32, park: bool) {
     }
 }
 
-/// A worker: runs each round's job once, until the team stops.
-fn work(s: &Shared) {
+/// Worker `me`: runs each round's job once, until the team stops.
+fn work(s: &Shared, me: usize) {
     let mut seen = 0u64;
     loop {
         let mut waits = 0u32;
@@ -199,7 +219,7 @@ fn work(s: &Shared) {
         if let Some(job) = job {
             // SAFETY: `Team::run` keeps the job alive until `pending` is
             // zero, which needs this worker's decrement below.
-            let ok = panic::catch_unwind(AssertUnwindSafe(|| unsafe { (*job)() }));
+            let ok = panic::catch_unwind(AssertUnwindSafe(|| unsafe { (*job)(me) }));
             if ok.is_err() {
                 s.panicked.store(true, Ordering::SeqCst);
             }
@@ -261,6 +281,31 @@ mod tests {
         });
         assert_eq!(sums.iter().sum::<usize>(), 1000);
         assert!(data.iter().all(|x| *x == 1));
+    }
+
+    #[test]
+    fn a_busy_members_home_is_shared() {
+        // Item 0 (the caller's home) waits until item 11, the last of the
+        // caller's home, is done: only a member that helps with the
+        // caller's range can do it while the caller waits.
+        let mut team = Team::new(2);
+        let done = AtomicBool::new(false);
+        let out = team.map((0..24).collect(), |i: usize| {
+            if i == 0 {
+                let start = std::time::Instant::now();
+                while !done.load(Ordering::Acquire) {
+                    if start.elapsed().as_secs() > 20 {
+                        return false;
+                    }
+                    thread::yield_now();
+                }
+            }
+            if i == 11 {
+                done.store(true, Ordering::Release);
+            }
+            true
+        });
+        assert!(out.iter().all(|ok| *ok), "item 11 was left to the busy caller");
     }
 
     #[test]
