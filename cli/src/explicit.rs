@@ -114,7 +114,10 @@ pub struct Model<T = f64> {
     pub cohesive: Cohesive<T>,
     /// The point law.
     pub law: CohesiveLaw<T>,
-    /// Internal (resisting) node forces of the last evaluation (N).
+    /// Internal (resisting) node forces of the last evaluation (N); after
+    /// [`Model::forces_then_advance`] by the face assembly, only those of
+    /// the `top` and `bottom` nodes (and of the tets with slow faces) are
+    /// the step's (the others were used for the update but not stored).
     pub force: Vec<[T; 3]>,
     /// Parallel parts.
     pub parts: Vec<Part>,
@@ -391,7 +394,8 @@ impl Model<f64> {
             part.gather = gather.len()..gather.len() + g.len();
             gather.extend(g);
         }
-        let faces = Faces::build(n, &mesh.tets, &geo, &parts, &cohesive, &spec.law);
+        let reported = [top.as_slice(), bottom.as_slice()].concat();
+        let faces = Faces::build(n, &reported, &mesh.tets, &geo, &parts, &cohesive, &spec.law);
         Ok(Model {
             x0: mesh.nodes.clone(),
             mass,
@@ -478,7 +482,16 @@ impl Model<f64> {
             integration: c.integration,
         };
         let faces = self.faces.as_ref().and_then(|f| {
-            let mut faces = Faces::build(self.x0.len(), &self.tets, &geo, &self.parts, &cohesive, &law)?;
+            let reported = [self.top.as_slice(), self.bottom.as_slice()].concat();
+            let mut faces = Faces::build(
+                self.x0.len(),
+                &reported,
+                &self.tets,
+                &geo,
+                &self.parts,
+                &cohesive,
+                &law,
+            )?;
             faces.isa = f.isa;
             Some(faces)
         });
@@ -791,10 +804,11 @@ impl<T: Real> Model<T> {
             let nodes = nodes_rest.split_front(part.nodes.len());
             work.push(PartPass {
                 part,
-                blocks: &faces.blocks[blocks],
+                blocks: &faces.blocks[blocks.clone()],
                 max_partner: faces.max_partner,
                 links: &faces.links[part.tets.clone()],
                 slow: split_front(&mut slow_rest, part.tets.len()),
+                keep_force: &faces.keep_force[blocks.clone()],
                 force: split_front(&mut force_rest, part.nodes.len()),
                 own: element_share(&mut own_rest, &part.cohesive),
                 cross: element_share(&mut cross_rest, &part.cross_cohesive),
@@ -862,7 +876,9 @@ impl<T: Real> Model<T> {
     /// in one pass over the nodes where the face assembly applies (each
     /// tet's nodes are updated as soon as their forces are complete, into
     /// a second displacement buffer, since the other tets still read the
-    /// old displacements). Returns the points the kernel rejected.
+    /// old displacements). Where it applies, the forces are stored only
+    /// for the `top` and `bottom` nodes and the tets with slow faces (see
+    /// [`Model::force`]). Returns the points the kernel rejected.
     pub fn forces_then_advance(&mut self, dt: f64, v_top: f64) -> usize {
         if self.faces.is_none() {
             let (_, rejected) = self.compute_forces(false);

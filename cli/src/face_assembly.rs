@@ -65,9 +65,6 @@ pub struct TetBlock<T> {
     /// The element's squared fast-path limit while it is elastic, -1 when
     /// it is not (never fast), +inf on a surface face (mm^2).
     pub limit2: [Lanes<T>; 4],
-    /// `w K / 2` where this tet owns the element (its energy is counted
-    /// here), else 0.
-    pub energy_stiffness: [Lanes<T>; 4],
 }
 
 /// What the slow path needs of a tet's faces.
@@ -93,6 +90,12 @@ pub struct Faces<T> {
     pub links: Vec<FaceLinks>,
     /// Per tet, bit `f`: face `f` took the slow path in the last evaluation.
     pub slow: Vec<u8>,
+    /// Per block: a fused step (one with a node update) stores its
+    /// forces in the model's even when all its faces are fast, since it
+    /// has a node of the `reported` list given to [`Faces::build`] (the
+    /// top and bottom faces, whose reactions the loop reads after every
+    /// step). Other all-fast blocks update their nodes without storing.
+    pub keep_force: Vec<bool>,
     /// Node forces of the slow elements, [`ELEMENT_NODES`] per element.
     pub element_forces: Vec<[T; 3]>,
     /// Instruction set of the block loop.
@@ -107,9 +110,11 @@ impl<T: Real> Faces<T> {
     /// four nodes in order (and there are no others, fewer than 2^32 / 3),
     /// the parts start at multiples of [`LANES`] tets, the facet rule is
     /// nodal and K1 = K2; `None` otherwise (the model then assembles
-    /// element by element).
+    /// element by element). The forces of the `reported` nodes are kept
+    /// by every step ([`Faces::keep_force`]).
     pub fn build(
         n_nodes: usize,
+        reported: &[u32],
         tets: &[[u32; 4]],
         geo: &[TetGeometry<T>],
         parts: &[Part],
@@ -148,7 +153,6 @@ impl<T: Real> Faces<T> {
                     partner_at: [[[0; LANES]; 3]; 4],
                     stiffness: [zero; 4],
                     limit2: [Lanes::splat(infinity); 4],
-                    energy_stiffness: [zero; 4],
                 };
                 for l in 0..LANES {
                     let t = LANES * b + l;
@@ -211,16 +215,22 @@ impl<T: Real> Faces<T> {
                 }
                 blk.stiffness[f].0[l] = w * k;
                 blk.limit2[f].0[l] = if elastic { cohesive.limit2[e] } else { -T::ONE };
-                blk.energy_stiffness[f].0[l] = if owner { T::HALF * w * k } else { T::ZERO };
             }
         }
         let max_partner = blocks
             .iter()
             .flat_map(|b| b.partner_at.as_flattened().as_flattened())
             .fold(0, |m, p| m.max(*p / 3));
+        let mut keep_force = vec![false; blocks.len()];
+        for v in reported {
+            if let Some(k) = keep_force.get_mut(*v as usize / (4 * LANES)) {
+                *k = true;
+            }
+        }
         Some(Faces {
             max_partner,
             blocks,
+            keep_force,
             links,
             slow: vec![0; n],
             element_forces: vec![[T::ZERO; 3]; ELEMENT_NODES * cohesive.len()],
@@ -234,6 +244,7 @@ impl<T: Real> Faces<T> {
         core::mem::size_of_val(self.blocks.as_slice())
             + core::mem::size_of_val(self.links.as_slice())
             + core::mem::size_of_val(self.slow.as_slice())
+            + core::mem::size_of_val(self.keep_force.as_slice())
             + core::mem::size_of_val(self.element_forces.as_slice())
             + core::mem::size_of_val(self.u_next.as_slice())
     }
@@ -253,6 +264,8 @@ pub struct PartPass<'a, T> {
     pub links: &'a [FaceLinks],
     /// Its tets' slow-face bits (written).
     pub slow: &'a mut [u8],
+    /// Its blocks' [`Faces::keep_force`].
+    pub keep_force: &'a [bool],
     /// Its nodes' forces (written).
     pub force: &'a mut [[T; 3]],
     /// States, elastic flags and slots of its own elements, then of the
@@ -282,49 +295,94 @@ pub struct NodeUpdate<'a> {
 }
 
 impl NodeUpdate<'_> {
-    /// The central-difference update of the part-local nodes `nodes` (a
-    /// whole number of tets) with the part's forces `force`: `v -= dt f /
-    /// m`, `u_next = u + dt v`, the arithmetic of
-    /// [`crate::explicit::Model::advance`] (prescribed components are set
-    /// by the caller afterwards). A tet's four nodes at a time, as twelve
-    /// components in three [`Lanes`], so that the compiler vectorises it.
-    #[inline(always)]
-    fn apply<T: Real, const AVX2: bool>(&mut self, nodes: core::ops::Range<usize>, force: &[[T; 3]]) {
+    /// [`advance_tet`] of the part-local tet `t`, whose nodes' forces are
+    /// `force[4 t .. 4 t + 4]` (the part's forces).
+    fn tet<T: Real>(&mut self, t: usize, force: &[[T; 3]]) {
+        let nodes = 4 * t..4 * t + 4;
         let (Some(u), Some(v), Some(im), Some(un), Some(f)) = (
-            self.u.get(nodes.clone()),
-            self.v.get_mut(nodes.clone()),
-            self.inv_mass.get(nodes.clone()),
-            self.u_next.get_mut(nodes.clone()),
-            force.get(nodes),
+            self.u.get(nodes.clone()).and_then(|x| x.first_chunk()),
+            self.v.get_mut(nodes.clone()).and_then(|x| x.first_chunk_mut()),
+            self.inv_mass.get(nodes.clone()).and_then(|x| x.first_chunk()),
+            self.u_next
+                .get_mut(nodes.clone())
+                .and_then(|x| x.first_chunk_mut()),
+            force.get(nodes).and_then(|x| x.first_chunk()),
         ) else {
             return;
         };
-        let tets = u
-            .chunks_exact(4)
-            .zip(v.chunks_exact_mut(4))
-            .zip(im.chunks_exact(4))
-            .zip(un.chunks_exact_mut(4).zip(f.chunks_exact(4)));
-        let dt = Lanes::splat(self.dt);
-        for (((u, v), im), (un, f)) in tets {
-            // Components 4k .. 4k + 4 of the twelve (node = component / 3).
-            let (u, v) = (u.as_flattened(), v.as_flattened_mut());
-            let (un, f) = (un.as_flattened_mut(), f.as_flattened());
-            let im: [Lanes<f64>; 3] = spread_nodes::<AVX2>(im);
-            for (k, im) in im.into_iter().enumerate() {
-                let lanes = |x: &[f64]| Lanes(core::array::from_fn(|l| x[4 * k + l]));
-                let f = Lanes(core::array::from_fn(|l| f[4 * k + l].to_f64()));
-                let vk = lanes(v) - dt * f * im;
-                let uk = lanes(u) + dt * vk;
-                v[4 * k..4 * k + 4].copy_from_slice(&vk.0);
-                un[4 * k..4 * k + 4].copy_from_slice(&uk.0);
-            }
-        }
+        advance_tet::<T, false>(self.dt, u, v, im, un, f);
     }
 
     /// Every node non-finite (a pass that could not run).
     fn poison(&mut self) {
         self.v.fill([f64::NAN; 3]);
         self.u_next.fill([f64::NAN; 3]);
+    }
+}
+
+/// A full block's share of a [`NodeUpdate`] (node `4 l + a` is corner
+/// `a` of lane `l`).
+#[derive(Debug)]
+struct BlockUpdate<'a> {
+    /// Time step (s).
+    dt: f64,
+    /// Displacements before the step.
+    u: &'a [[f64; 3]; 4 * LANES],
+    /// Velocities (updated).
+    v: &'a mut [[f64; 3]; 4 * LANES],
+    /// Inverse masses.
+    inv_mass: &'a [f64; 4 * LANES],
+    /// Displacements after the step (written).
+    u_next: &'a mut [[f64; 3]; 4 * LANES],
+}
+
+impl BlockUpdate<'_> {
+    /// [`advance_tet`] of lane `l` with the block's forces `f`.
+    #[inline(always)]
+    fn tet<T: Real, const AVX2: bool>(&mut self, l: usize, f: &[[T; 3]; 4 * LANES]) {
+        let (u, v) = (self.u.as_chunks::<4>().0, self.v.as_chunks_mut::<4>().0);
+        let (im, un) = (
+            self.inv_mass.as_chunks::<4>().0,
+            self.u_next.as_chunks_mut::<4>().0,
+        );
+        if let (Some(u), Some(v), Some(im), Some(un), Some(f)) = (
+            u.get(l),
+            v.get_mut(l),
+            im.get(l),
+            un.get_mut(l),
+            f.as_chunks::<4>().0.get(l),
+        ) {
+            advance_tet::<T, AVX2>(self.dt, u, v, im, un, f);
+        }
+    }
+}
+
+/// The central-difference update of one tet's four nodes with their
+/// forces `f`: `v -= dt f / m`, `u_next = u + dt v`, the arithmetic of
+/// [`crate::explicit::Model::advance`] (prescribed components are set by
+/// the caller afterwards), as twelve components in three [`Lanes`], so
+/// that the compiler vectorises it.
+#[inline(always)]
+fn advance_tet<T: Real, const AVX2: bool>(
+    dt: f64,
+    u: &[[f64; 3]; 4],
+    v: &mut [[f64; 3]; 4],
+    im: &[f64; 4],
+    un: &mut [[f64; 3]; 4],
+    f: &[[T; 3]; 4],
+) {
+    let dt = Lanes::splat(dt);
+    // Components 4k .. 4k + 4 of the twelve (node = component / 3).
+    let (u, v) = (u.as_flattened(), v.as_flattened_mut());
+    let (un, f) = (un.as_flattened_mut(), f.as_flattened());
+    let im: [Lanes<f64>; 3] = spread_nodes::<AVX2>(im);
+    for (k, im) in im.into_iter().enumerate() {
+        let lanes = |x: &[f64]| Lanes(core::array::from_fn(|l| x[4 * k + l]));
+        let f = Lanes(core::array::from_fn(|l| f[4 * k + l].to_f64()));
+        let vk = lanes(v) - dt * f * im;
+        let uk = lanes(u) + dt * vk;
+        v[4 * k..4 * k + 4].copy_from_slice(&vk.0);
+        un[4 * k..4 * k + 4].copy_from_slice(&uk.0);
     }
 }
 
@@ -421,96 +479,272 @@ fn first_pass_body<T: Real, const ENERGY: bool, const AVX2: bool>(
     let u = s.u;
     let n_tets = w.part.tets.len();
     let node0 = 4 * w.part.tets.start;
-    let (lambda, mu) = (Lanes::splat(s.lambda), Lanes::splat(s.mu));
     let mut out = PassResult::default();
     // Every partner index is at most `max_partner` (computed when the
     // blocks were built, which nothing outside this crate can change), so
     // below u.len() after this test, and the block loop reads `u`
-    // unchecked; a model whose `u` was cut short gets non-finite forces.
-    if w.max_partner as usize >= u.len() {
+    // unchecked. A model whose arrays do not fit its parts (`u` cut
+    // short, say) gets non-finite forces.
+    let own_nodes = u.get(node0..node0 + 4 * n_tets);
+    let fits = w.max_partner as usize >= u.len()
+        || own_nodes.is_none()
+        || w.force.len() != 4 * n_tets
+        || w.slow.len() != n_tets
+        || w.blocks.len() != n_tets.div_ceil(LANES)
+        || w.keep_force.len() != w.blocks.len()
+        || w.update.as_ref().is_some_and(|up| {
+            [up.u.len(), up.v.len(), up.inv_mass.len(), up.u_next.len()] != [4 * n_tets; 4]
+        });
+    let Some(own_nodes) = own_nodes.filter(|_| !fits) else {
         w.force.fill([T::from_f64(f64::NAN); 3]);
         if let Some(up) = w.update.as_mut() {
             up.poison();
         }
         return out;
-    }
-    let mut padded = [[0.0f64; 3]; 4 * LANES];
-    for (b, blk) in w.blocks.iter().enumerate() {
-        let first = LANES * b;
-        let count = (n_tets - first.min(n_tets)).min(LANES);
-        // Own corner displacements: lane l, corner a is node 4 (first + l) + a
-        // of the part (padding lanes: 0).
-        let start = (node0 + 4 * first).min(u.len());
-        let own: &[[f64; 3]; 4 * LANES] = match u[start..].first_chunk() {
-            Some(own) if count == LANES => own,
-            _ => {
-                for (x, y) in padded.iter_mut().zip(&u[start..]).take(4 * count) {
-                    *x = *y;
-                }
-                &padded
-            }
+    };
+    let (lambda, mu) = (Lanes::splat(s.lambda), Lanes::splat(s.mu));
+    let (own_full, own_tail) = own_nodes.as_chunks::<{ 4 * LANES }>();
+    let (force_full, force_tail) = w.force.as_chunks_mut::<{ 4 * LANES }>();
+    let (slow_full, slow_tail) = w.slow.as_chunks_mut::<LANES>();
+    let mut slow_work = SlowWork {
+        links: w.links,
+        own: &mut w.own,
+        cross: &mut w.cross,
+    };
+    // The update's full blocks, and its last block's nodes if that is not
+    // full.
+    let mut update = w.update.take().map(|up| {
+        let NodeUpdate {
+            dt,
+            u,
+            v,
+            inv_mass,
+            u_next,
+        } = up;
+        let (u, u_tail) = u.as_chunks::<{ 4 * LANES }>();
+        let (v, v_tail) = v.as_chunks_mut::<{ 4 * LANES }>();
+        let (im, im_tail) = inv_mass.as_chunks::<{ 4 * LANES }>();
+        let (un, un_tail) = u_next.as_chunks_mut::<{ 4 * LANES }>();
+        let full = u.iter().zip(v.iter_mut()).zip(im.iter().zip(un.iter_mut()));
+        let tail = NodeUpdate {
+            dt,
+            u: u_tail,
+            v: v_tail,
+            inv_mass: im_tail,
+            u_next: un_tail,
         };
-        let forces = block_forces::<T, ENERGY, AVX2>(blk, own, u, lambda, mu);
-        let slow = forces.slow();
-        // The common case: no slow face in the block.
-        let all_fast = slow == [0; LANES];
-        let BlockForces {
-            f,
-            tet_energy,
-            face_energy,
-            ..
-        } = forces;
-        let local = 4 * first;
-        match w.force.get_mut(local..).and_then(|f| f.first_chunk_mut()) {
-            Some(out) if count == LANES => store_corners::<T, AVX2>(&f, out),
-            _ => {
-                let mut out = [[T::ZERO; 3]; 4 * LANES];
-                store_corners::<T, AVX2>(&f, &mut out);
-                for (x, y) in w.force.iter_mut().skip(local).zip(&out).take(4 * count) {
-                    *x = *y;
-                }
+        (full, tail)
+    });
+    let blocks = w.blocks.iter().zip(w.keep_force);
+    let io = own_full
+        .iter()
+        .zip(force_full.iter_mut().zip(slow_full.iter_mut()));
+    for (b, ((blk, keep), (own, (force, slow)))) in blocks.zip(io).enumerate() {
+        let update = update.as_mut().and_then(|(full, tail)| {
+            let ((u, v), (inv_mass, u_next)) = full.next()?;
+            Some(BlockUpdate {
+                dt: tail.dt,
+                u,
+                v,
+                inv_mass,
+                u_next,
+            })
+        });
+        let io = BlockIo {
+            own,
+            force,
+            slow,
+            keep: *keep,
+            update,
+        };
+        let at = BlockAt {
+            first: LANES * b,
+            count: LANES,
+        };
+        block_pass::<T, ENERGY, AVX2>(blk, io, at, (lambda, mu), &mut slow_work, &s, &mut out);
+    }
+    // A part's last block if it is not full: through copies padded with
+    // zeros (zero geometry, stiffness and inverse mass in its blocks).
+    let count = n_tets % LANES;
+    if let (true, Some(blk)) = (count > 0, w.blocks.last()) {
+        let mut own = [[0.0; 3]; 4 * LANES];
+        let mut force = [[T::ZERO; 3]; 4 * LANES];
+        let mut slow = [0; LANES];
+        let (mut u, mut v, mut un) = (
+            [[0.0; 3]; 4 * LANES],
+            [[0.0; 3]; 4 * LANES],
+            [[0.0; 3]; 4 * LANES],
+        );
+        let mut inv_mass = [0.0; 4 * LANES];
+        for (x, y) in own.iter_mut().zip(own_tail) {
+            *x = *y;
+        }
+        if let Some((_, tail)) = update.as_ref() {
+            for (x, y) in u.iter_mut().zip(tail.u) {
+                *x = *y;
+            }
+            for (x, y) in v.iter_mut().zip(tail.v.iter()) {
+                *x = *y;
+            }
+            for (x, y) in inv_mass.iter_mut().zip(tail.inv_mass) {
+                *x = *y;
             }
         }
-        if ENERGY {
-            out.energy.tets += tet_energy.sum_f64(count);
-            out.energy.cohesive += face_energy.sum_f64(count);
+        let io = BlockIo {
+            own: &own,
+            force: &mut force,
+            slow: &mut slow,
+            keep: true,
+            update: update.as_ref().map(|(_, tail)| BlockUpdate {
+                dt: tail.dt,
+                u: &u,
+                v: &mut v,
+                inv_mass: &inv_mass,
+                u_next: &mut un,
+            }),
+        };
+        let at = BlockAt {
+            first: n_tets - count,
+            count,
+        };
+        block_pass::<T, ENERGY, AVX2>(blk, io, at, (lambda, mu), &mut slow_work, &s, &mut out);
+        for (x, y) in force_tail.iter_mut().zip(&force) {
+            *x = *y;
         }
-        // The tets whose forces are complete (no slow face) update their
-        // nodes now; the others in the second pass.
-        if let Some(up) = w.update.as_mut() {
-            if all_fast {
-                up.apply::<T, AVX2>(local..local + 4 * count, w.force);
-            } else {
-                for (l, bits) in slow.iter().enumerate().take(count) {
-                    if *bits == 0 {
-                        up.apply::<T, AVX2>(local + 4 * l..local + 4 * l + 4, w.force);
-                    }
-                }
-            }
+        for (x, y) in slow_tail.iter_mut().zip(&slow) {
+            *x = *y;
         }
-        if let (true, Some(bits_out)) = (all_fast, w.slow.get_mut(first..first + LANES)) {
-            bits_out.copy_from_slice(&slow);
-            continue;
-        }
-        for (l, bits) in slow.iter().enumerate().take(count) {
-            let t = first + l;
-            if let Some(x) = w.slow.get_mut(t) {
-                *x = *bits;
+        if let Some((_, tail)) = update.as_mut() {
+            for (x, y) in tail.v.iter_mut().zip(&v) {
+                *x = *y;
             }
-            if *bits == 0 {
-                continue;
-            }
-            out.slow_tets += 1;
-            let Some(link) = w.links.get(t) else { continue };
-            for face in 0..4 {
-                if bits & link.owner & (1 << face) != 0 {
-                    slow_element(&mut w, &s, link.element[face] as usize, ENERGY, &mut out);
-                }
+            for (x, y) in tail.u_next.iter_mut().zip(&un) {
+                *x = *y;
             }
         }
     }
     out
 }
+
+/// A block's own memory in the first pass (node `4 l + a` is corner `a`
+/// of lane `l`).
+struct BlockIo<'a, T> {
+    /// Its nodes' displacements.
+    own: &'a [[f64; 3]; 4 * LANES],
+    /// Its nodes' forces (written).
+    force: &'a mut [[T; 3]; 4 * LANES],
+    /// Its tets' slow-face bits (written).
+    slow: &'a mut [u8; LANES],
+    /// Its [`Faces::keep_force`].
+    keep: bool,
+    /// Its share of the fused node update.
+    update: Option<BlockUpdate<'a>>,
+}
+
+/// Where a block is in its part.
+#[derive(Debug, Clone, Copy)]
+struct BlockAt {
+    /// Its first tet (part-local).
+    first: usize,
+    /// Its tets ([`LANES`] but in a part's last block).
+    count: usize,
+}
+
+/// What a part's slow elements need.
+struct SlowWork<'p, 'a, T> {
+    /// The part's tets' links.
+    links: &'a [FaceLinks],
+    /// See [`PartPass::own`].
+    own: &'p mut ElementShare<'a, T>,
+    /// See [`PartPass::cross`].
+    cross: &'p mut ElementShare<'a, T>,
+}
+
+/// One block of the first pass: its forces (see [`block_forces`]) stored
+/// (or, in a fused step of an all-fast block that need not keep them,
+/// only used), its tets' nodes updated where their forces are complete,
+/// its slow bits written and its slow elements computed.
+#[inline(always)]
+fn block_pass<T: Real, const ENERGY: bool, const AVX2: bool>(
+    blk: &TetBlock<T>,
+    io: BlockIo<'_, T>,
+    at: BlockAt,
+    (lambda, mu): (Lanes<T>, Lanes<T>),
+    slow_work: &mut SlowWork<'_, '_, T>,
+    s: &Shared<'_, T>,
+    out: &mut PassResult,
+) {
+    let BlockAt { first, count } = at;
+    let mut owned = [Lanes::ZERO; 4];
+    if ENERGY {
+        for (l, link) in slow_work.links.iter().skip(first).take(count).enumerate() {
+            for (f, o) in owned.iter_mut().enumerate() {
+                o.0[l] = if link.owner & (1 << f) != 0 {
+                    T::ONE
+                } else {
+                    T::ZERO
+                };
+            }
+        }
+    }
+    let forces = block_forces::<T, ENERGY, AVX2>(blk, io.own, s.u, lambda, mu, &owned);
+    let slow = forces.slow();
+    // The common case: no slow face in the block.
+    let all_fast = slow == [0; LANES];
+    let BlockForces {
+        f,
+        tet_energy,
+        face_energy,
+        ..
+    } = forces;
+    if ENERGY {
+        out.energy.tets += tet_energy.sum_f64(count);
+        out.energy.cohesive += face_energy.sum_f64(count);
+    }
+    *io.slow = slow;
+    let mut update = io.update;
+    if let (Some(up), true) = (update.as_mut(), all_fast && !io.keep) {
+        let mut buffer = LineAligned([[T::ZERO; 3]; 4 * LANES]);
+        store_corners::<T, AVX2>(&f, &mut buffer.0);
+        for l in 0..LANES {
+            up.tet::<T, AVX2>(l, &buffer.0);
+        }
+        return;
+    }
+    store_corners::<T, AVX2>(&f, io.force);
+    // The tets whose forces are complete (no slow face) update their
+    // nodes now; the others in the second pass.
+    if let Some(up) = update.as_mut() {
+        for (l, bits) in slow.iter().enumerate() {
+            if *bits == 0 {
+                up.tet::<T, AVX2>(l, io.force);
+            }
+        }
+    }
+    if all_fast {
+        return;
+    }
+    for (l, bits) in slow.iter().enumerate().take(count) {
+        if *bits == 0 {
+            continue;
+        }
+        out.slow_tets += 1;
+        let Some(link) = slow_work.links.get(first + l) else {
+            continue;
+        };
+        for face in 0..4 {
+            if bits & link.owner & (1 << face) != 0 {
+                let e = link.element[face] as usize;
+                slow_element(slow_work.own, slow_work.cross, s, e, ENERGY, out);
+            }
+        }
+    }
+}
+
+/// A buffer on the stack aligned to a cache line, so that its vector
+/// loads and stores never straddle two lines.
+#[repr(C, align(64))]
+struct LineAligned<X>(X);
 
 /// What [`block_forces`] returns.
 struct BlockForces<T> {
@@ -549,13 +783,13 @@ fn store_corners<T: Real, const AVX2: bool>(f: &[[Lanes<T>; 3]; 4], out: &mut [[
     // Stored lane by lane first: whole vectors, which is what makes the
     // compiler vectorise the arithmetic across lanes (it vectorises from
     // the stores back), then transposed to nodes.
-    let mut lanes = [[Lanes([T::ZERO; LANES]); 3]; 4];
-    for (x, fa) in lanes.iter_mut().zip(f) {
+    let mut lanes = LineAligned([[Lanes([T::ZERO; LANES]); 3]; 4]);
+    for (x, fa) in lanes.0.iter_mut().zip(f) {
         for (y, v) in x.iter_mut().zip(fa) {
             *y = *v;
         }
     }
-    let lanes = core::hint::black_box(&lanes);
+    let lanes = &core::hint::black_box(&lanes).0;
     #[cfg(target_arch = "x86_64")]
     if AVX2 {
         let (f, out): (&dyn Any, &mut dyn Any) = (lanes, out);
@@ -640,6 +874,7 @@ fn block_forces<T: Real, const ENERGY: bool, const AVX2: bool>(
     u: &[[f64; 3]],
     lambda: Lanes<T>,
     mu: Lanes<T>,
+    owned: &[Lanes<T>; 4],
 ) -> BlockForces<T> {
     let own = load_corners::<AVX2>(own);
     let ua = own.map(|a| a.map(|x| Lanes(x.0.map(T::from_f64))));
@@ -650,22 +885,25 @@ fn block_forces<T: Real, const ENERGY: bool, const AVX2: bool>(
         face_energy: Lanes::ZERO,
         fast: [Lanes::ZERO; 4],
     };
-    face::<T, 0, ENERGY, AVX2>(blk, &own, u, &mut out);
-    face::<T, 1, ENERGY, AVX2>(blk, &own, u, &mut out);
-    face::<T, 2, ENERGY, AVX2>(blk, &own, u, &mut out);
-    face::<T, 3, ENERGY, AVX2>(blk, &own, u, &mut out);
+    face::<T, 0, ENERGY, AVX2>(blk, &own, u, owned, &mut out);
+    face::<T, 1, ENERGY, AVX2>(blk, &own, u, owned, &mut out);
+    face::<T, 2, ENERGY, AVX2>(blk, &own, u, owned, &mut out);
+    face::<T, 3, ENERGY, AVX2>(blk, &own, u, owned, &mut out);
     out
 }
 
 /// Face `F` of the four tets (every partner index below `u.len()`, which
 /// the caller checks): Eq. (1) below onset, `f_own -= w K (u_p -
 /// u_own)` for each corner and its partner `p`, where the element is on
-/// the fast path; the others are marked slow.
+/// the fast path; the others are marked slow. With `ENERGY`, the
+/// element's energy `w K |d|^2 / 2` is counted in the lanes where
+/// `owned[F]` is 1 (the tet owns the element).
 #[inline(always)]
 fn face<T: Real, const F: usize, const ENERGY: bool, const AVX2: bool>(
     blk: &TetBlock<T>,
     own: &[[Lanes<f64>; 3]; 4],
     u: &[[f64; 3]],
+    owned: &[Lanes<T>; 4],
     out: &mut BlockForces<T>,
 ) {
     let corners = FACE[F];
@@ -691,24 +929,26 @@ fn face<T: Real, const F: usize, const ENERGY: bool, const AVX2: bool>(
         }
     }
     if ENERGY {
-        out.face_energy = out.face_energy + blk.energy_stiffness[F] * fast * (d2[0] + d2[1] + d2[2]);
+        let half_stiffness = Lanes::splat(T::HALF) * blk.stiffness[F] * owned[F];
+        out.face_energy = out.face_energy + half_stiffness * fast * (d2[0] + d2[1] + d2[2]);
     }
     out.fast[F] = fast;
 }
 
 /// Element `e` (owned by the part of `w`) through the kernel, into its
 /// slots.
-fn slow_element<T: Real>(
-    w: &mut PartPass<'_, T>,
+fn slow_element<'a, T: Real>(
+    own: &mut ElementShare<'a, T>,
+    cross: &mut ElementShare<'a, T>,
     s: &Shared<'_, T>,
     e: usize,
     energy: bool,
     out: &mut PassResult,
 ) {
-    let share = if w.own.range.contains(&e) {
-        &mut w.own
-    } else if w.cross.range.contains(&e) {
-        &mut w.cross
+    let share = if own.range.contains(&e) {
+        own
+    } else if cross.range.contains(&e) {
+        cross
     } else {
         return;
     };
@@ -800,7 +1040,7 @@ pub fn second_pass<T: Real>(
             }
         }
         if let Some(up) = w.update.as_mut() {
-            up.apply::<T, false>(4 * t..4 * t + 4, w.force);
+            up.tet(t, w.force);
         }
     }
 }

@@ -12,8 +12,10 @@
 //! the first step (their tets are updated in the second pass), with the
 //! top driven at 2e5 mm/s; 60 steps of 0.9 x the critical step.
 //!
-//! Expected: displacements, velocities, forces and every point state
-//! bitwise equal after every step; damaged and failed elements present.
+//! Expected: displacements, velocities, the forces of the top and bottom
+//! nodes (the reactions the loop reads; a fused step stores no others
+//! where a block's faces are all fast) and every point state bitwise
+//! equal after every step; damaged and failed elements present.
 
 use hfdem::explicit::Model;
 use hfdem::insertion::insert;
@@ -30,7 +32,12 @@ fn bits<T: Real>(m: &Model<T>) -> [Vec<u64>; 4] {
     [
         m.u.iter().flatten().map(|x| x.to_bits()).collect(),
         m.v.iter().flatten().map(|x| x.to_bits()).collect(),
-        m.force.iter().flatten().map(|x| x.to_f64().to_bits()).collect(),
+        m.top
+            .iter()
+            .chain(&m.bottom)
+            .flat_map(|i| m.force[*i as usize])
+            .map(|x| x.to_f64().to_bits())
+            .collect(),
         (0..m.cohesive.len())
             .map(|e| m.cohesive.damage(e).to_bits())
             .collect(),
@@ -56,7 +63,14 @@ fn check<T: Real>(mut separate: Model<T>, dt: f64, threads: usize, steps: usize)
         }
     }
     let mut fused = separate.clone();
-    assert!(fused.faces.is_some(), "the fused step needs the face assembly");
+    let faces = fused
+        .faces
+        .as_ref()
+        .expect("the fused step needs the face assembly");
+    assert!(
+        faces.keep_force.iter().any(|k| !k),
+        "every block keeps its forces: the unstored path is not tested"
+    );
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
