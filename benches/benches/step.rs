@@ -15,6 +15,10 @@ use hfdem::run::{build_model, scene_mesh, time_step};
 use hfdem::scene::Scene;
 use hfdem_kernel::Real;
 
+/// The `hfdem` binary's allocator (node arrays on cache lines).
+#[global_allocator]
+static ALLOCATOR: hfdem::allocator::LineAligned = hfdem::allocator::LineAligned;
+
 /// The default scene's model for `case`, loaded to 30 % of the onset
 /// strain (all cohesive elements still elastic, as for most of a run).
 fn model(case: u8) -> (Model, f64) {

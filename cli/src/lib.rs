@@ -4,6 +4,7 @@
 //! scene -> mesh -> insertion -> strengths -> explicit loop -> outputs/studies.
 //! The cohesive point law itself lives in the `hfdem-kernel` crate.
 
+pub mod allocator;
 pub mod bench_command;
 pub mod cohesive;
 pub mod disjoint_sets;

@@ -1,5 +1,9 @@
 use clap::{Parser, Subcommand};
 
+/// Large blocks (the node arrays) on cache lines ([`hfdem::allocator`]).
+#[global_allocator]
+static ALLOCATOR: hfdem::allocator::LineAligned = hfdem::allocator::LineAligned;
+
 /// hfdem: hybrid finite-discrete element simulation of brittle fracture.
 #[derive(Debug, Parser)]
 #[command(version, about)]
