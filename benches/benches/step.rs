@@ -5,6 +5,13 @@
 //! Throughput is in tet-steps, so criterion's time per element is the ns
 //! per tet-step of BENCHMARKS.md.
 //!
+//! Every sample times the same stretch of the loading: the model starts
+//! again from the loaded state every [`WINDOW`] steps (untimed), as
+//! `hfdem bench` times its steps from that state. Stepped on without
+//! restarts, the sudden load rings on, more weak faces take the kernel's
+//! path the longer it runs, and the figure depends on how many iterations
+//! criterion picks (so on the machine's speed).
+//!
 //! Run: `cargo bench -p hfdem-benches --bench step`.
 
 use criterion::measurement::WallTime;
@@ -14,6 +21,10 @@ use hfdem::insertion::insert;
 use hfdem::run::{build_model, scene_mesh, time_step};
 use hfdem::scene::Scene;
 use hfdem_kernel::Real;
+use std::time::{Duration, Instant};
+
+/// Steps timed from each restart (see the module documentation).
+const WINDOW: u64 = 300;
 
 /// The `hfdem` binary's allocator (node arrays on cache lines).
 #[global_allocator]
@@ -45,11 +56,26 @@ fn bench_model<T: Real>(group: &mut BenchmarkGroup<'_, WallTime>, name: &str, mo
             .num_threads(threads)
             .build()
             .unwrap();
-        let mut m = model.clone();
         group.bench_function(BenchmarkId::new(name, format!("{threads}threads")), |b| {
             pool.install(|| {
-                // A step between output rows, as the run takes it.
-                b.iter(|| m.forces_then_advance(dt, 1.0))
+                b.iter_custom(|iters| {
+                    let mut timed = Duration::ZERO;
+                    let mut left = iters;
+                    while left > 0 {
+                        let n = left.min(WINDOW);
+                        // One untimed step starts the model's threads.
+                        let mut m = model.clone();
+                        m.forces_then_advance(dt, 1.0);
+                        let t = Instant::now();
+                        for _ in 0..n {
+                            // A step between output rows, as the run takes it.
+                            m.forces_then_advance(dt, 1.0);
+                        }
+                        timed += t.elapsed();
+                        left -= n;
+                    }
+                    timed
+                })
             })
         });
     }
