@@ -171,6 +171,15 @@ const FRAGMENT_CHECK: u64 = 50;
 /// Steps between looks for the first damage while adaptive loading is fast.
 pub const DAMAGE_CHECK: u64 = 10;
 
+/// The failure snapshot (at the first step after the peak whose stress is
+/// below half the peak) needs a step of its own state, not fused with the
+/// next update; the steps after the peak whose previous stress is below
+/// this fraction of the peak are taken unfused so that it can fall on
+/// any of them. (A fracture sheds the stress over many steps: one step
+/// that fell from above this to below half the peak would take the
+/// snapshot one step late.)
+const FAILURE_WATCH: f64 = 0.75;
+
 /// Where adaptive loading began to slow down: the first damage.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct SlowDown {
@@ -439,7 +448,11 @@ fn simulate<T: Real>(
             || snap_due
             || step.is_multiple_of(FRAGMENT_CHECK)
             || (drive.awaits_damage() && step.is_multiple_of(DAMAGE_CHECK))
-            || (vtu && !failure_snapped && peak.0 > 0.0)
+            || (vtu
+                && !failure_snapped
+                && peak.0 > 0.0
+                && strain > peak.1
+                && reaction_prev < FAILURE_WATCH * peak.0 * area)
             || strain >= scene.loading.end_strain
             || (scene.loading.end_time > 0.0 && t >= scene.loading.end_time);
         advanced = !checks;
@@ -529,7 +542,7 @@ fn simulate<T: Real>(
             }
         }
         let post_peak = peak.0 > 0.0 && strain > peak.1;
-        if vtu && !failure_snapped && post_peak && stress < 0.5 * peak.0 {
+        if vtu && !failure_snapped && !advanced && post_peak && stress < 0.5 * peak.0 {
             failure_snapped = true;
             snapshots.push((t, snapshot(&dir, snapshots.len(), &model, &cmesh)?));
         }
