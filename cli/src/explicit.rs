@@ -533,6 +533,9 @@ struct Constraints {
     /// Their displacements before the update: the fixed ones, then the
     /// driven ones.
     saved: Vec<f64>,
+    /// Per block of `4 LANES` nodes (the face assembly's blocks of a
+    /// fully split mesh): whether any of its nodes has a flag.
+    blocks: Vec<bool>,
 }
 
 impl Constraints {
@@ -551,7 +554,16 @@ impl Constraints {
             }
         }
         let saved = vec![0.0; fixed.len() + driven.len()];
-        Constraints { fixed, driven, saved }
+        let blocks = flags
+            .chunks(4 * LANES)
+            .map(|b| b.iter().any(|f| *f != 0))
+            .collect();
+        Constraints {
+            fixed,
+            driven,
+            saved,
+            blocks,
+        }
     }
 
     /// Bytes held.
@@ -559,6 +571,7 @@ impl Constraints {
         core::mem::size_of_val(self.fixed.as_slice())
             + core::mem::size_of_val(self.driven.as_slice())
             + core::mem::size_of_val(self.saved.as_slice())
+            + core::mem::size_of_val(self.blocks.as_slice())
     }
 }
 
@@ -759,10 +772,11 @@ impl<T: Real> Model<T> {
     /// [`Model::compute_forces`] by the face assembly
     /// ([`crate::face_assembly`]): a first pass in parallel over the parts,
     /// and a second one only if some face took the slow path.
-    /// The face assembly's forces; with `update: Some(dt)`, the nodes'
-    /// free update fused in (velocities, and displacements into
-    /// `Faces::u_next`).
-    fn compute_forces_by_faces(&mut self, energy: bool, update: Option<f64>) -> (Energy, usize) {
+    /// The face assembly's forces; with `update: Some((dt, v_top))`, the
+    /// node update fused in (velocities, and displacements into
+    /// `Faces::u_next`, prescribed components set with the driven
+    /// velocity `v_top`).
+    fn compute_forces_by_faces(&mut self, energy: bool, update: Option<(f64, f64)>) -> (Energy, usize) {
         let Some(faces) = self.faces.as_mut() else {
             return (Energy::default(), 0);
         };
@@ -802,6 +816,7 @@ impl<T: Real> Model<T> {
         for part in &self.parts {
             let blocks = part.tets.start / LANES..part.tets.end.div_ceil(LANES);
             let nodes = nodes_rest.split_front(part.nodes.len());
+            let bcs = part_bc(&self.bc, &self.constraints, part);
             work.push(PartPass {
                 part,
                 blocks: &faces.blocks[blocks.clone()],
@@ -812,7 +827,7 @@ impl<T: Real> Model<T> {
                 force: split_front(&mut force_rest, part.nodes.len()),
                 own: element_share(&mut own_rest, &part.cohesive),
                 cross: element_share(&mut cross_rest, &part.cross_cohesive),
-                update: update.map(|dt| nodes.update(dt)),
+                update: update.map(|(dt, v_top)| nodes.update(dt, v_top, bcs)),
             });
         }
         let parallel = self.parts.len() >= PARALLEL_PARTS;
@@ -844,6 +859,7 @@ impl<T: Real> Model<T> {
                 let blocks = split_front(&mut blocks_rest, part.tets.len().div_ceil(LANES));
                 let force = split_front(&mut force_rest, part.nodes.len());
                 let nodes = nodes_rest.split_front(part.nodes.len());
+                let bcs = part_bc(&self.bc, &self.constraints, part);
                 // Every part an item (none where nothing is slow), so that
                 // each stays with its team member's home range.
                 finish.push((r.slow_tets > 0).then(|| PartFinish {
@@ -852,7 +868,7 @@ impl<T: Real> Model<T> {
                     links: &faces.links[part.tets.clone()],
                     slow: &faces.slow[part.tets.clone()],
                     force,
-                    update: update.map(|dt| nodes.update(dt)),
+                    update: update.map(|(dt, v_top)| nodes.update(dt, v_top, bcs)),
                 }));
             }
             let (element_forces, elastic, limit2) = (&faces.element_forces, &c.elastic, &c.limit2);
@@ -885,20 +901,9 @@ impl<T: Real> Model<T> {
             self.advance(dt, v_top);
             return rejected;
         }
-        let (_, rejected) = self.compute_forces_by_faces(false, Some(dt));
+        let (_, rejected) = self.compute_forces_by_faces(false, Some((dt, v_top)));
         if let Some(faces) = self.faces.as_mut() {
-            let un = &mut faces.u_next;
-            for [i, d] in &self.constraints.fixed {
-                let (i, d) = (*i as usize, *d as usize);
-                self.v[i][d] = 0.0;
-                un[i][d] = self.u[i][d] + dt * 0.0;
-            }
-            for i in &self.constraints.driven {
-                let i = *i as usize;
-                self.v[i][2] = v_top;
-                un[i][2] = self.u[i][2] + dt * v_top;
-            }
-            core::mem::swap(&mut self.u, un);
+            core::mem::swap(&mut self.u, &mut faces.u_next);
         }
         rejected
     }
@@ -1175,7 +1180,16 @@ fn split_front<'a, X>(rest: &mut &'a mut [X], n: usize) -> &'a mut [X] {
     head
 }
 
-/// A chunk of the node arrays for the node update: (u, v), (free 1/m, f).
+/// The flags `bc` of `part`'s nodes and, per block of its tets, whether
+/// any is set (for the fused node update).
+fn part_bc<'a>(bc: &'a [u8], c: &'a Constraints, part: &Part) -> (&'a [u8], &'a [bool]) {
+    let blocks = part.tets.start / LANES..part.tets.end.div_ceil(LANES);
+    (
+        bc.get(part.nodes.clone()).unwrap_or(&[]),
+        c.blocks.get(blocks).unwrap_or(&[]),
+    )
+}
+
 /// The node arrays not yet split among the parts.
 struct NodeRest<'a> {
     u: &'a [[f64; 3]],
@@ -1214,10 +1228,14 @@ impl<'a> NodeRest<'a> {
 }
 
 impl<'a> PartNodes<'a> {
-    /// Their fused update with step `dt`.
-    fn update(self, dt: f64) -> NodeUpdate<'a> {
+    /// Their fused update with step `dt`, driven velocity `v_top` and
+    /// the flags ([`part_bc`]).
+    fn update(self, dt: f64, v_top: f64, (bc, constrained): (&'a [u8], &'a [bool])) -> NodeUpdate<'a> {
         NodeUpdate {
             dt,
+            v_top,
+            bc,
+            constrained,
             u: self.u,
             v: self.v,
             inv_mass: self.inv_mass,
@@ -1226,6 +1244,7 @@ impl<'a> PartNodes<'a> {
     }
 }
 
+/// A chunk of the node arrays for the node update: (u, v), (free 1/m, f).
 type NodeChunk<'a, T> = (
     (&'a mut [[f64; 3]], &'a mut [[f64; 3]]),
     (&'a [f64], &'a [[T; 3]]),

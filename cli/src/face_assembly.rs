@@ -34,7 +34,7 @@ use core::any::Any;
 use hfdem_kernel::{CohesiveLaw, CohesiveState, Real};
 
 use crate::cohesive::{self, Cohesive, CohesiveChunk, POINTS, SlotForces};
-use crate::explicit::{Energy, Part};
+use crate::explicit::{Energy, Part, bc};
 #[cfg(target_arch = "x86_64")]
 use crate::lanes::avx2;
 use crate::lanes::{Arith, Isa, LANES, Lanes};
@@ -279,11 +279,18 @@ pub struct PartPass<'a, T> {
 
 /// The node update fused into the passes (see
 /// [`crate::explicit::Model::forces_then_advance`]), over one part's nodes:
-/// each tet's nodes are updated as soon as their forces are complete.
+/// each tet's nodes are updated as soon as their forces are complete, and
+/// their prescribed components set ([`constrain`]).
 #[derive(Debug)]
 pub struct NodeUpdate<'a> {
     /// Time step (s).
     pub dt: f64,
+    /// Prescribed z velocity of the driven nodes (mm/s).
+    pub v_top: f64,
+    /// The part's boundary-condition flags ([`crate::explicit::bc`]).
+    pub bc: &'a [u8],
+    /// Per block of the part: whether any of its nodes has a flag.
+    pub constrained: &'a [bool],
     /// The part's displacements before the step.
     pub u: &'a [[f64; 3]],
     /// The part's velocities (updated).
@@ -306,11 +313,16 @@ impl NodeUpdate<'_> {
             self.u_next
                 .get_mut(nodes.clone())
                 .and_then(|x| x.first_chunk_mut()),
-            force.get(nodes).and_then(|x| x.first_chunk()),
+            force.get(nodes.clone()).and_then(|x| x.first_chunk()),
         ) else {
             return;
         };
         advance_tet::<T, false>(self.dt, u, v, im, un, f);
+        if let Some(bc) = self.bc.get(nodes) {
+            for (a, flag) in bc.iter().enumerate() {
+                constrain(*flag, self.dt, self.v_top, &u[a], &mut v[a], &mut un[a]);
+            }
+        }
     }
 
     /// Every node non-finite (a pass that could not run).
@@ -326,6 +338,10 @@ impl NodeUpdate<'_> {
 struct BlockUpdate<'a> {
     /// Time step (s).
     dt: f64,
+    /// See [`NodeUpdate::v_top`].
+    v_top: f64,
+    /// The block's flags, if any of them is set.
+    bc: Option<&'a [u8; 4 * LANES]>,
     /// Displacements before the step.
     u: &'a [[f64; 3]; 4 * LANES],
     /// Velocities (updated).
@@ -355,12 +371,52 @@ impl BlockUpdate<'_> {
             advance_tet::<T, AVX2>(self.dt, u, v, im, un, f);
         }
     }
+
+    /// [`constrain`] of the nodes of the lanes updated by
+    /// [`BlockUpdate::tet`] (`slow[l] == 0`), if the block has flags.
+    #[inline(always)]
+    fn constrain(&mut self, slow: &[u8; LANES]) {
+        let Some(bc) = self.bc else {
+            return;
+        };
+        let (u, v) = (self.u.as_chunks::<4>().0, self.v.as_chunks_mut::<4>().0);
+        let un = self.u_next.as_chunks_mut::<4>().0;
+        let lanes = bc.as_chunks::<4>().0.iter().zip(slow);
+        for ((bc, slow), (u, (v, un))) in lanes.zip(u.iter().zip(v.iter_mut().zip(un.iter_mut()))) {
+            if *slow != 0 || u32::from_ne_bytes(*bc) == 0 {
+                continue;
+            }
+            for (a, flag) in bc.iter().enumerate() {
+                constrain(*flag, self.dt, self.v_top, &u[a], &mut v[a], &mut un[a]);
+            }
+        }
+    }
+}
+
+/// A node's prescribed components after its update, as
+/// [`crate::explicit::Model::advance`] sets them: fixed components at
+/// rest (`u_next = u + dt 0`), a driven z (and not fixed) at `v_top`.
+#[inline(always)]
+fn constrain(flag: u8, dt: f64, v_top: f64, u: &[f64; 3], v: &mut [f64; 3], un: &mut [f64; 3]) {
+    if flag == 0 {
+        return;
+    }
+    for d in 0..3 {
+        if flag & (1 << d) != 0 {
+            v[d] = 0.0;
+            un[d] = u[d] + dt * 0.0;
+        }
+    }
+    if flag & bc::DRIVE_Z != 0 && flag & bc::FIX_Z == 0 {
+        v[2] = v_top;
+        un[2] = u[2] + dt * v_top;
+    }
 }
 
 /// The central-difference update of one tet's four nodes with their
 /// forces `f`: `v -= dt f / m`, `u_next = u + dt v`, the arithmetic of
-/// [`crate::explicit::Model::advance`] (prescribed components are set by
-/// the caller afterwards), as twelve components in three [`Lanes`], so
+/// [`crate::explicit::Model::advance`] (prescribed components are set
+/// afterwards, [`constrain`]), as twelve components in three [`Lanes`], so
 /// that the compiler vectorises it.
 #[inline(always)]
 fn advance_tet<T: Real, const AVX2: bool>(
@@ -493,7 +549,14 @@ fn first_pass_body<T: Real, const ENERGY: bool, const AVX2: bool>(
         || w.blocks.len() != n_tets.div_ceil(LANES)
         || w.keep_force.len() != w.blocks.len()
         || w.update.as_ref().is_some_and(|up| {
-            [up.u.len(), up.v.len(), up.inv_mass.len(), up.u_next.len()] != [4 * n_tets; 4]
+            [
+                up.u.len(),
+                up.v.len(),
+                up.inv_mass.len(),
+                up.u_next.len(),
+                up.bc.len(),
+            ] != [4 * n_tets; 5]
+                || up.constrained.len() != n_tets.div_ceil(LANES)
         });
     let Some(own_nodes) = own_nodes.filter(|_| !fits) else {
         w.force.fill([T::from_f64(f64::NAN); 3]);
@@ -516,6 +579,9 @@ fn first_pass_body<T: Real, const ENERGY: bool, const AVX2: bool>(
     let mut update = w.update.take().map(|up| {
         let NodeUpdate {
             dt,
+            v_top,
+            bc,
+            constrained,
             u,
             v,
             inv_mass,
@@ -525,9 +591,18 @@ fn first_pass_body<T: Real, const ENERGY: bool, const AVX2: bool>(
         let (v, v_tail) = v.as_chunks_mut::<{ 4 * LANES }>();
         let (im, im_tail) = inv_mass.as_chunks::<{ 4 * LANES }>();
         let (un, un_tail) = u_next.as_chunks_mut::<{ 4 * LANES }>();
-        let full = u.iter().zip(v.iter_mut()).zip(im.iter().zip(un.iter_mut()));
+        let (bc, bc_tail) = bc.as_chunks::<{ 4 * LANES }>();
+        let bc = bc.iter().zip(constrained).map(|(bc, c)| c.then_some(bc));
+        let full = u
+            .iter()
+            .zip(v.iter_mut())
+            .zip(im.iter().zip(un.iter_mut()))
+            .zip(bc);
         let tail = NodeUpdate {
             dt,
+            v_top,
+            bc: bc_tail,
+            constrained: &[],
             u: u_tail,
             v: v_tail,
             inv_mass: im_tail,
@@ -541,9 +616,11 @@ fn first_pass_body<T: Real, const ENERGY: bool, const AVX2: bool>(
         .zip(force_full.iter_mut().zip(slow_full.iter_mut()));
     for (b, ((blk, keep), (own, (force, slow)))) in blocks.zip(io).enumerate() {
         let update = update.as_mut().and_then(|(full, tail)| {
-            let ((u, v), (inv_mass, u_next)) = full.next()?;
+            let (((u, v), (inv_mass, u_next)), bc) = full.next()?;
             Some(BlockUpdate {
                 dt: tail.dt,
+                v_top: tail.v_top,
+                bc,
                 u,
                 v,
                 inv_mass,
@@ -576,10 +653,14 @@ fn first_pass_body<T: Real, const ENERGY: bool, const AVX2: bool>(
             [[0.0; 3]; 4 * LANES],
         );
         let mut inv_mass = [0.0; 4 * LANES];
+        let mut bc = [0; 4 * LANES];
         for (x, y) in own.iter_mut().zip(own_tail) {
             *x = *y;
         }
         if let Some((_, tail)) = update.as_ref() {
+            for (x, y) in bc.iter_mut().zip(tail.bc) {
+                *x = *y;
+            }
             for (x, y) in u.iter_mut().zip(tail.u) {
                 *x = *y;
             }
@@ -597,6 +678,8 @@ fn first_pass_body<T: Real, const ENERGY: bool, const AVX2: bool>(
             keep: true,
             update: update.as_ref().map(|(_, tail)| BlockUpdate {
                 dt: tail.dt,
+                v_top: tail.v_top,
+                bc: Some(&bc),
                 u: &u,
                 v: &mut v,
                 inv_mass: &inv_mass,
@@ -709,6 +792,7 @@ fn block_pass<T: Real, const ENERGY: bool, const AVX2: bool>(
         for l in 0..LANES {
             up.tet::<T, AVX2>(l, &buffer.0);
         }
+        up.constrain(&[0; LANES]);
         return;
     }
     store_corners::<T, AVX2>(&f, io.force);
@@ -720,6 +804,7 @@ fn block_pass<T: Real, const ENERGY: bool, const AVX2: bool>(
                 up.tet::<T, AVX2>(l, io.force);
             }
         }
+        up.constrain(&slow);
     }
     if all_fast {
         return;
