@@ -654,22 +654,12 @@ fn first_pass_body<T: Real, const ENERGY: bool, const AVX2: bool>(
         );
         let mut inv_mass = [0.0; 4 * LANES];
         let mut bc = [0; 4 * LANES];
-        for (x, y) in own.iter_mut().zip(own_tail) {
-            *x = *y;
-        }
+        copy_front(&mut own, own_tail);
         if let Some((_, tail)) = update.as_ref() {
-            for (x, y) in bc.iter_mut().zip(tail.bc) {
-                *x = *y;
-            }
-            for (x, y) in u.iter_mut().zip(tail.u) {
-                *x = *y;
-            }
-            for (x, y) in v.iter_mut().zip(tail.v.iter()) {
-                *x = *y;
-            }
-            for (x, y) in inv_mass.iter_mut().zip(tail.inv_mass) {
-                *x = *y;
-            }
+            copy_front(&mut bc, tail.bc);
+            copy_front(&mut u, tail.u);
+            copy_front(&mut v, tail.v);
+            copy_front(&mut inv_mass, tail.inv_mass);
         }
         let io = BlockIo {
             own: &own,
@@ -691,22 +681,23 @@ fn first_pass_body<T: Real, const ENERGY: bool, const AVX2: bool>(
             count,
         };
         block_pass::<T, ENERGY, AVX2>(blk, io, at, (lambda, mu), &mut slow_work, &s, &mut out);
-        for (x, y) in force_tail.iter_mut().zip(&force) {
-            *x = *y;
-        }
-        for (x, y) in slow_tail.iter_mut().zip(&slow) {
-            *x = *y;
-        }
+        copy_front(force_tail, &force);
+        copy_front(slow_tail, &slow);
         if let Some((_, tail)) = update.as_mut() {
-            for (x, y) in tail.v.iter_mut().zip(&v) {
-                *x = *y;
-            }
-            for (x, y) in tail.u_next.iter_mut().zip(&un) {
-                *x = *y;
-            }
+            copy_front(tail.v, &v);
+            copy_front(tail.u_next, &un);
         }
     }
     out
+}
+
+/// Copies the first items of `src` over those of `dst` (as many as the
+/// shorter has).
+fn copy_front<X: Copy>(dst: &mut [X], src: &[X]) {
+    let n = dst.len().min(src.len());
+    if let (Some(d), Some(s)) = (dst.get_mut(..n), src.get(..n)) {
+        d.copy_from_slice(s);
+    }
 }
 
 /// A block's own memory in the first pass (node `4 l + a` is corner `a`
