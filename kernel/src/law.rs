@@ -1,5 +1,5 @@
 //! The cohesive traction-separation law, Eqs. (1)-(6) of the paper, with the
-//! corrections of THEORY.md.
+//! corrections of docs/theory.md (#cohesive-law-eqs-1-6, #eq-2-energy-consistent-softening).
 //!
 //! A point of a cohesive facet carries a local opening `delta = (d1, d2, d3)`
 //! (normal, shear 1, shear 2) and returns the traction
@@ -156,7 +156,7 @@ pub struct LawParams<T> {
 }
 
 impl LawParams<f64> {
-    /// Table 1 of the paper, with the shear defaults of THEORY.md
+    /// Table 1 of the paper, with the shear defaults of docs/theory.md#material-table-1-and-shear-defaults
     /// (K2 = K1, tau_0 = sigma_0, G_shear_c = G1c, gamma = 2).
     pub const PAPER: Self = LawParams {
         normal_stiffness: 4.6e7,

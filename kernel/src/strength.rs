@@ -9,7 +9,7 @@
 //! ```
 //!
 //! Eq. (8) as printed has `exp[+...]`; a density needs `exp[-...]`
-//! (THEORY.md). With the paper's `ma = -11` larger facets are *stronger*;
+//! (docs/theory.md#eq-8-facet-strengths). With the paper's `ma = -11` larger facets are *stronger*;
 //! weakest-link scaling is `ma = +m0`. Both are just values of `ma`.
 //!
 //! Parameters are named, never positional ([`WeibullParams`]).
@@ -270,7 +270,7 @@ mod tests {
 
     #[test]
     fn cdf_works_for_figure_5_fraction() {
-        // THEORY.md: m0 = 11, A = 0.01268, 350 MPa -> 7.94 %.
+        // docs/theory.md#eq-8-facet-strengths: m0 = 11, A = 0.01268, 350 MPa -> 7.94 %.
         let f = paper().strength_cdf(350.0, 0.01268).unwrap();
         assert!((f - 0.0794).abs() < 5e-4, "{f}");
     }

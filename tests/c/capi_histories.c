@@ -75,7 +75,7 @@ static int read_reference(const char *path) {
   return nsteps > 0;
 }
 
-/* Table 1 of the paper with the shear defaults of THEORY.md, linear softening. */
+/* Table 1 of the paper with the shear defaults of docs/theory.md, linear softening. */
 static const double PROPS[HFDEM_NPROPS] = {4.6e7, 4.6e7, 440.0, 440.0, 0.04, 0.04, 2.0, 0.0};
 
 static void run_f64_point_fastest(const HfdemLawF64 *law) {

@@ -5,7 +5,7 @@
 //! Setup: one block of 4 points integrated over 48 steps, openings integer
 //! multiples of h = 2^-20 mm (so that a host accumulating increments, as
 //! the VUMAT shim does, gets exactly the same totals); Table 1 law with the
-//! shear defaults of THEORY.md, linear softening.
+//! shear defaults of docs/theory.md#material-table-1-and-shear-defaults, linear softening.
 //! - point 0: mode I, strength 440 MPa: load to 60 h (damaged, onset at
 //!   about 10 h), unload to 24 h, close to -12 h, reload to 240 h (failed,
 //!   delta_c = 2 G1c / sigma_0 is about 191 h), hold;

@@ -5,7 +5,7 @@
 //! with mode mix beta = |delta_shear|/delta_1 in {0.1, 0.5, 1, 2, 10} and
 //! K2/K1 in {1, 0.5}; tau_0 = 0.8 sigma_0 and G_shear_c = 1.5 G1c so that
 //! the two modes differ.
-//! Expected (THEORY.md, Camanho & Davila NASA/TM-2002-211737):
+//! Expected (docs/theory.md#cohesive-law-eqs-1-6, Camanho & Davila NASA/TM-2002-211737):
 //! damage starts where (sigma/sigma_0)^2 + (tau/tau_0)^2 = 1 and the point
 //! fails where (G1/G1c)^gamma + (Gs/Gsc)^gamma = 1, each to 1e-9, with G1
 //! and Gs the Eq. (6) integrals of the kernel's own tractions; the kernel's

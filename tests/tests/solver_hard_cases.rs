@@ -22,7 +22,7 @@
 //! - K1 = K2 x 100 on Case 1, v0 = 3000 mm/s (ramp 2e-7 s). Expected: the critical step
 //!   shrinks by at most 10 x (K_tet + 100 K_coh <= 100 (K_tet + K_coh), so
 //!   omega^2 grows at most 100 x) and by at least 8 x (the penalty sets
-//!   the step: K1 h / E = 10-34, THEORY.md); run stable;
+//!   the step: K1 h / E = 10-34, docs/theory.md#eq-9-stable-time-step); run stable;
 //! - v0 = 1e4 mm/s (10 m/s) on Case 1 to a strain of 1 % (no post-peak
 //!   stop, cosine ramp over 1e-7 s): dynamic
 //!   fragmentation, more than the 2 pieces of a single crack (6 measured
