@@ -16,10 +16,10 @@
 
 use criterion::measurement::WallTime;
 use criterion::{BenchmarkGroup, BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
-use hfdem::explicit::Model;
 use hfdem::insertion::insert;
 use hfdem::run::{build_model, scene_mesh, time_step};
 use hfdem::scene::Scene;
+use hfdem::solver::Model;
 use hfdem_kernel::Real;
 use std::time::{Duration, Instant};
 

@@ -7,11 +7,11 @@ use std::time::Instant;
 use hfdem_kernel::Real;
 
 use crate::Error;
-use crate::explicit::Model;
 use crate::insertion::insert;
-use crate::lanes::Isa;
 use crate::run::{build_model, scene_mesh, time_step};
 use crate::scene::{Precision, Scene};
+use crate::solver::Model;
+use crate::solver::lanes::Isa;
 
 /// Options of `hfdem bench`.
 #[derive(Debug, Clone, clap::Args)]

@@ -6,28 +6,23 @@
 
 pub mod allocator;
 pub mod bench_command;
-pub mod cohesive;
 pub mod disjoint_sets;
 pub mod drive;
 pub mod error;
-pub mod explicit;
-pub mod face_assembly;
 pub mod fragments;
 pub mod gmsh;
 pub mod insertion;
-pub mod lanes;
 pub mod mesh;
 pub mod mesh_command;
 pub mod output;
 pub mod run;
 pub mod run_command;
 pub mod scene;
-pub mod solid;
+pub mod solver;
 pub mod strength;
 pub mod strengths_command;
 pub mod study;
 pub mod study_command;
-pub mod team;
 pub mod vtu;
 
 pub use error::Error;

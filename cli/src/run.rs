@@ -9,13 +9,13 @@ use serde::Serialize;
 
 use crate::Error;
 use crate::drive::Drive;
-use crate::explicit::{Energy, Model, ModelSpec};
 use crate::fragments;
 use crate::gmsh::read_msh;
 use crate::insertion::{CohesiveMesh, insert};
 use crate::mesh::{BoxMethod, BoxSpec, TetMesh, box_mesh, paper_case};
 use crate::output::{self, Curve, EnergyRow, PlotSpec, Row};
 use crate::scene::{Precision, Scene, StepRule};
+use crate::solver::{Energy, Model, ModelSpec};
 use crate::strength::assign_strengths;
 use crate::vtu::{Encoding, Field, Vtu};
 

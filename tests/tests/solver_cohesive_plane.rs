@@ -18,7 +18,7 @@
 //!
 //! Expected: at the end (every point failed) external work - (tet + cohesive
 //! elastic + kinetic energy) = G1c Lx Ly = 0.04 N/mm x 0.04 mm^2 =
-//! 1.6e-3 N mm within 1 % (THEORY.md: linear softening dissipates exactly
+//! 1.6e-3 N mm within 1 % (docs/theory.md, section Eq. (2): linear softening dissipates exactly
 //! G1c in mode I), and the kernel's dissipated energy is the same; at every
 //! step each point's damage and dissipated energy equal those of an
 //! independent replay of `CohesiveLaw::update` on its opening (1e-12), and
@@ -28,12 +28,12 @@
 //! the pure mode I law within 2 % of sigma_0 (reference values in
 //! `tests/reference/solver_cohesive_plane.json`).
 
-use hfdem::cohesive::{Frame, POINTS};
-use hfdem::explicit::{Model, ModelSpec};
 use hfdem::insertion::{Region, insert};
 use hfdem::mesh::{BoxMethod, BoxSpec, box_mesh};
 use hfdem::scene::{Integration, Scene};
-use hfdem::solid::{self, Elastic};
+use hfdem::solver::cohesive::{Frame, POINTS};
+use hfdem::solver::solid::{self, Elastic};
+use hfdem::solver::{Model, ModelSpec};
 use hfdem_kernel::{CohesiveLaw, CohesiveState, Opening};
 
 #[derive(serde::Deserialize)]

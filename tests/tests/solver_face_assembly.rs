@@ -24,11 +24,11 @@
 //! comparison by O(1); an AVX2 gather that reads the wrong component
 //! fails the bitwise one.
 
-use hfdem::explicit::Model;
 use hfdem::insertion::insert;
-use hfdem::lanes::Isa;
 use hfdem::run::{build_model, scene_mesh};
 use hfdem::scene::Scene;
+use hfdem::solver::Model;
+use hfdem::solver::lanes::Isa;
 use hfdem_kernel::Real;
 use hfdem_tests::field::unit_field;
 

@@ -17,10 +17,10 @@
 //! where a block's faces are all fast) and every point state bitwise
 //! equal after every step; damaged and failed elements present.
 
-use hfdem::explicit::Model;
 use hfdem::insertion::insert;
 use hfdem::run::{build_model, scene_mesh, time_step};
 use hfdem::scene::Scene;
+use hfdem::solver::Model;
 use hfdem_kernel::Real;
 use hfdem_tests::field::unit_field;
 

@@ -19,10 +19,10 @@
 //! the sums differ (parts, slots), so equality is to round-off, not
 //! bitwise; a slot written for the wrong element fails it by O(1).
 
-use hfdem::explicit::{Model, ModelSpec};
 use hfdem::insertion::insert;
 use hfdem::run::{build_model, scene_mesh};
 use hfdem::scene::Scene;
+use hfdem::solver::{Model, ModelSpec};
 use hfdem_tests::field::unit_field;
 
 #[test]

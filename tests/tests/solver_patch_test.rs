@@ -22,11 +22,11 @@
 //! face, e.g. the z-forces on the top face sum to sigma_zz Lx Ly; strain
 //! energy = V sigma:eps / 2; no cohesive energy.
 
-use hfdem::explicit::{Model, ModelSpec};
 use hfdem::insertion::{Region, insert};
 use hfdem::mesh::{BoxMethod, BoxSpec, box_mesh};
 use hfdem::scene::{Integration, Scene};
-use hfdem::solid::{self, Elastic};
+use hfdem::solver::solid::{self, Elastic};
+use hfdem::solver::{Model, ModelSpec};
 use hfdem_kernel::CohesiveLaw;
 
 // Non-symmetric (a small rotation on top of the strain); eps_xz = eps_yz = 0

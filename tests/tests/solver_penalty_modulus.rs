@@ -27,10 +27,10 @@
 //!   falls about tenfold (between 8 and 10.5 x: it is a 1/K term to
 //!   first order).
 
-use hfdem::explicit::{Model, ModelSpec, bc};
 use hfdem::insertion::{Region, insert};
 use hfdem::run::scene_mesh;
 use hfdem::scene::{Integration, Scene};
+use hfdem::solver::{Model, ModelSpec, bc};
 use hfdem_kernel::CohesiveLaw;
 
 struct Measured {

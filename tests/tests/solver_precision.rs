@@ -46,7 +46,7 @@
 //!   26 and 26 failed; dissipation 3.9e-4 apart (at v0 = 10 mm/s, 2.6e-3,
 //!   so this bound holds only for this scene).
 //! - memory per tet lower in f32. Measured 1109 against 1613 bytes
-//!   (with the face assembly's tables, `hfdem::face_assembly`).
+//!   (with the face assembly's tables, `hfdem::solver::faces`).
 
 use hfdem::run::{Quiet, RunResult, run};
 use hfdem::scene::{Precision, Scene};

@@ -15,10 +15,10 @@
 //! and fragment counts identical (the parts are fixed by the mesh, never
 //! by the thread count: see `explicit.rs`).
 
-use hfdem::explicit::PART_TETS;
 use hfdem::output::rows_csv;
 use hfdem::run::{Quiet, run};
 use hfdem::scene::{Precision, Scene};
+use hfdem::solver::PART_TETS;
 
 #[test]
 fn one_and_two_threads_give_identical_csv() {

@@ -12,16 +12,16 @@
 //! Expected: the pulse doubles on reflection at the fixed bottom, so the
 //! bottom reaction rises to 2 rho c v0 Lx Ly; its leading edge (the first
 //! time the bottom reaction reaches half of that, rho c v0 Lx Ly) arrives at
-//! t = Lz / c. c = 1.011e7 mm/s (THEORY.md, from E, nu, rho of Table 1).
+//! t = Lz / c. c = 1.011e7 mm/s (docs/theory.md#material-table-1-and-shear-defaults, from Table 1).
 //! The same bar free laterally carries the long pulse at the bar speed
 //! sqrt(E/rho) = 9.389e6 mm/s; that figure is printed, not asserted
 //! (Pochhammer dispersion).
 
-use hfdem::explicit::{Model, ModelSpec, bc};
 use hfdem::insertion::{Region, insert};
 use hfdem::mesh::{BoxMethod, BoxSpec, box_mesh};
 use hfdem::scene::{Integration, Scene};
-use hfdem::solid::Elastic;
+use hfdem::solver::solid::Elastic;
+use hfdem::solver::{Model, ModelSpec, bc};
 use hfdem_kernel::CohesiveLaw;
 
 struct Arrival {

@@ -2,7 +2,7 @@
 //! arithmetic, and [`Arith`], the arithmetic the element formulas need,
 //! implemented by the scalars and by [`Lanes`].
 //!
-//! The element formulas of [`crate::solid`] are written once over
+//! The element formulas of [`crate::solver::solid`] are written once over
 //! [`Arith`]; with [`Lanes`] they compute four tets side by side. Every
 //! lane does exactly the operations of the scalar formula, in the same
 //! order (no fused multiply-add), so a lane's result is bitwise the
@@ -13,6 +13,7 @@
 #[cfg(target_arch = "x86_64")]
 pub mod avx2;
 
+use core::any::Any;
 use core::ops::{Add, Mul, Sub};
 
 use hfdem_kernel::Real;
@@ -132,6 +133,102 @@ impl Isa {
             Isa::Avx2 => Isa::detect() == Isa::Avx2,
         }
     }
+}
+
+/// A buffer on the stack aligned to a cache line, so that its vector
+/// loads and stores never straddle two lines.
+#[repr(C, align(64))]
+pub(crate) struct LineAligned<X>(pub(crate) X);
+
+/// The block's forces (`f[a][i]`, lane `l`) written to its nodes (node
+/// `4 l + a`): 4 x 4 transposes in AVX2, lane by lane otherwise.
+#[inline(always)]
+pub(crate) fn store_corners<T: Real, const AVX2: bool>(
+    f: &[[Lanes<T>; 3]; 4],
+    out: &mut [[T; 3]; 4 * LANES],
+) {
+    // Stored lane by lane first: whole vectors, which is what makes the
+    // compiler vectorise the arithmetic across lanes (it vectorises from
+    // the stores back), then transposed to nodes.
+    let mut lanes = LineAligned([[Lanes([T::ZERO; LANES]); 3]; 4]);
+    for (x, fa) in lanes.0.iter_mut().zip(f) {
+        for (y, v) in x.iter_mut().zip(fa) {
+            *y = *v;
+        }
+    }
+    let lanes = &core::hint::black_box(&lanes).0;
+    #[cfg(target_arch = "x86_64")]
+    if AVX2 {
+        let (f, out): (&dyn Any, &mut dyn Any) = (lanes, out);
+        if let (Some(f), Some(out)) = (f.downcast_ref(), out.downcast_mut()) {
+            // SAFETY: `AVX2` code runs only where the CPU has AVX2
+            // (`first_pass` checks before it calls `first_pass_avx2`).
+            unsafe { avx2::store_corners(f, out) };
+            return;
+        }
+        if let (Some(f), Some(out)) = (f.downcast_ref(), out.downcast_mut()) {
+            // SAFETY: as above.
+            unsafe { avx2::store_corners_f32(f, out) };
+            return;
+        }
+    }
+    for l in 0..LANES {
+        for (a, fa) in lanes.iter().enumerate() {
+            out[4 * l + a] = [fa[0].0[l], fa[1].0[l], fa[2].0[l]];
+        }
+    }
+}
+
+/// A tet's four inverse masses over its twelve components, as the three
+/// vectors of components `4 k .. 4 k + 4` (component `c` is node `c / 3`'s).
+#[inline(always)]
+pub(crate) fn spread_nodes<const AVX2: bool>(im: &[f64]) -> [Lanes<f64>; 3] {
+    #[cfg(target_arch = "x86_64")]
+    if let (true, Some(m)) = (AVX2, im.first_chunk()) {
+        // SAFETY: as in `store_corners`.
+        return unsafe { avx2::spread_nodes(m) };
+    }
+    core::array::from_fn(|k| Lanes(core::array::from_fn(|l| im[(4 * k + l) / 3])))
+}
+
+/// The block's own corner displacements per corner and component (lane
+/// `l` of `[a][i]`: node `4 l + a`).
+#[inline(always)]
+pub(crate) fn load_corners<const AVX2: bool>(own: &[[f64; 3]; 4 * LANES]) -> [[Lanes<f64>; 3]; 4] {
+    #[cfg(target_arch = "x86_64")]
+    if AVX2 {
+        // SAFETY: as in `store_corners`.
+        return unsafe { avx2::load_corners(own) };
+    }
+    core::array::from_fn(|a| core::array::from_fn(|i| Lanes(core::array::from_fn(|l| own[4 * l + a][i]))))
+}
+
+/// The jumps `u_p - u_own` from the block's corner displacements `own`
+/// to their partners (component offsets `at` in `flat`, one per lane),
+/// computed in f64 and then rounded to `T` (as the element path does: in
+/// f32, rounding u first would lose the jump to cancellation).
+///
+/// # Safety
+/// `at[l] + 3 <= flat.len()` for every lane.
+#[inline(always)]
+pub(crate) unsafe fn jump<T: Real, const AVX2: bool>(
+    flat: &[f64],
+    at: [u32; LANES],
+    own: &[Lanes<f64>; 3],
+) -> [Lanes<T>; 3] {
+    #[cfg(target_arch = "x86_64")]
+    if AVX2 {
+        // SAFETY: the CPU has AVX2 (as in `store_corners`); the offsets
+        // are in bounds (the caller's promise).
+        let d = unsafe { avx2::jump(flat, at, own) };
+        if let Some(d) = (&d as &dyn Any).downcast_ref::<[Lanes<T>; 3]>() {
+            return *d;
+        }
+        return d.map(|x| Lanes(x.0.map(T::from_f64)));
+    }
+    // SAFETY: the caller's promise.
+    let up = at.map(|a| unsafe { flat.get_unchecked(a as usize..a as usize + 3) });
+    core::array::from_fn(|i| Lanes(core::array::from_fn(|l| T::from_f64(up[l][i] - own[i].0[l]))))
 }
 
 #[cfg(test)]

@@ -8,7 +8,7 @@
 
 use hfdem_kernel::Real;
 
-use crate::lanes::Arith;
+use crate::solver::lanes::Arith;
 
 use crate::Error;
 
@@ -121,7 +121,7 @@ pub fn dot<T: Real>(a: [T; 3], b: [T; 3]) -> T {
 
 /// Small-strain tensor (Voigt order xx, yy, zz, yz, xz, xy; engineering
 /// shears halved, i.e. tensor components) of a tet from its corner
-/// displacements (one tet, or four in [`crate::lanes::Lanes`]).
+/// displacements (one tet, or four in [`crate::solver::lanes::Lanes`]).
 #[inline(always)]
 pub fn strain<T: Arith>(geo: &TetGeometry<T>, u: &[[T; 3]; 4]) -> [T; 6] {
     // Displacement gradient h_ij = sum_a u_a,i g_a,j, written out.
@@ -156,7 +156,7 @@ pub fn stress<T: Arith>(lambda: T, mu: T, e: &[T; 6]) -> [T; 6] {
 /// Internal (resisting) nodal forces `f_a = V sigma grad N_a` (N) and the
 /// strain energy `V sigma:eps / 2` (N mm) of a tet, in the scalar type of
 /// its geometry ([`Arith`]: a scalar, or four tets side by side in
-/// [`crate::lanes::Lanes`]).
+/// [`crate::solver::lanes::Lanes`]).
 #[inline(always)]
 pub fn internal_force<T: Arith>(geo: &TetGeometry<T>, lambda: T, mu: T, u: &[[T; 3]; 4]) -> ([[T; 3]; 4], T) {
     let e = strain(geo, u);

@@ -17,7 +17,7 @@ use hfdem_kernel::{
 };
 
 use crate::scene::Integration;
-use crate::solid::{cross, dot};
+use crate::solver::solid::{cross, dot};
 
 /// Integration points per facet (both rules).
 pub const POINTS: usize = 3;

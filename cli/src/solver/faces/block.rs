@@ -1,0 +1,273 @@
+//! One block of four tets in the face assembly's first pass: the tets'
+//! internal forces and the fast faces' penalty pull in [`Lanes`], the
+//! slow faces through the kernel.
+
+use hfdem_kernel::Real;
+
+use super::first_pass::{ElementShare, PassResult, Shared};
+use super::{ELEMENT_NODES, FACE, FaceLinks, TetBlock};
+use crate::scene::Integration;
+use crate::solver::central_difference::BlockUpdate;
+use crate::solver::cohesive::{self, CohesiveChunk, POINTS, SlotForces};
+use crate::solver::lanes::{Arith, LANES, Lanes, LineAligned, jump, load_corners, store_corners};
+use crate::solver::solid;
+
+/// A block's own memory in the first pass (node `4 l + a` is corner `a`
+/// of lane `l`).
+pub(crate) struct BlockIo<'a, T> {
+    /// Its nodes' displacements.
+    pub(crate) own: &'a [[f64; 3]; 4 * LANES],
+    /// Its nodes' forces (written).
+    pub(crate) force: &'a mut [[T; 3]; 4 * LANES],
+    /// Its tets' slow-face bits (written).
+    pub(crate) slow: &'a mut [u8; LANES],
+    /// Its [`Faces::keep_force`].
+    pub(crate) keep: bool,
+    /// Its share of the fused node update.
+    pub(crate) update: Option<BlockUpdate<'a>>,
+}
+
+/// Where a block is in its part.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct BlockAt {
+    /// Its first tet (part-local).
+    pub(crate) first: usize,
+    /// Its tets ([`LANES`] but in a part's last block).
+    pub(crate) count: usize,
+}
+
+/// What a part's slow elements need.
+pub(crate) struct SlowWork<'p, 'a, T> {
+    /// The part's tets' links.
+    pub(crate) links: &'a [FaceLinks],
+    /// See [`PartPass::own`].
+    pub(crate) own: &'p mut ElementShare<'a, T>,
+    /// See [`PartPass::cross`].
+    pub(crate) cross: &'p mut ElementShare<'a, T>,
+}
+
+/// One block of the first pass: its forces (see [`block_forces`]) stored
+/// (or, in a fused step of an all-fast block that need not keep them,
+/// only used), its tets' nodes updated where their forces are complete,
+/// its slow bits written and its slow elements computed.
+#[inline(always)]
+pub(crate) fn block_pass<T: Real, const ENERGY: bool, const AVX2: bool>(
+    blk: &TetBlock<T>,
+    io: BlockIo<'_, T>,
+    at: BlockAt,
+    (lambda, mu): (Lanes<T>, Lanes<T>),
+    slow_work: &mut SlowWork<'_, '_, T>,
+    s: &Shared<'_, T>,
+    out: &mut PassResult,
+) {
+    let BlockAt { first, count } = at;
+    let mut owned = [Lanes::ZERO; 4];
+    if ENERGY {
+        for (l, link) in slow_work.links.iter().skip(first).take(count).enumerate() {
+            for (f, o) in owned.iter_mut().enumerate() {
+                o.0[l] = if link.owner & (1 << f) != 0 {
+                    T::ONE
+                } else {
+                    T::ZERO
+                };
+            }
+        }
+    }
+    let forces = block_forces::<T, ENERGY, AVX2>(blk, io.own, s.u, lambda, mu, &owned);
+    let slow = forces.slow();
+    // The common case: no slow face in the block.
+    let all_fast = slow == [0; LANES];
+    let BlockForces {
+        f,
+        tet_energy,
+        face_energy,
+        ..
+    } = forces;
+    if ENERGY {
+        out.energy.tets += tet_energy.sum_f64(count);
+        out.energy.cohesive += face_energy.sum_f64(count);
+    }
+    *io.slow = slow;
+    let mut update = io.update;
+    if let (Some(up), true) = (update.as_mut(), all_fast && !io.keep) {
+        let mut buffer = LineAligned([[T::ZERO; 3]; 4 * LANES]);
+        store_corners::<T, AVX2>(&f, &mut buffer.0);
+        for l in 0..LANES {
+            up.tet::<T, AVX2>(l, &buffer.0);
+        }
+        up.constrain(&[0; LANES]);
+        return;
+    }
+    store_corners::<T, AVX2>(&f, io.force);
+    // The tets whose forces are complete (no slow face) update their
+    // nodes now; the others in the second pass.
+    if let Some(up) = update.as_mut() {
+        for (l, bits) in slow.iter().enumerate() {
+            if *bits == 0 {
+                up.tet::<T, AVX2>(l, io.force);
+            }
+        }
+        up.constrain(&slow);
+    }
+    if all_fast {
+        return;
+    }
+    for (l, bits) in slow.iter().enumerate().take(count) {
+        if *bits == 0 {
+            continue;
+        }
+        out.slow_tets += 1;
+        let Some(link) = slow_work.links.get(first + l) else {
+            continue;
+        };
+        for face in 0..4 {
+            if bits & link.owner & (1 << face) != 0 {
+                let e = link.element[face] as usize;
+                slow_element(slow_work.own, slow_work.cross, s, e, ENERGY, out);
+            }
+        }
+    }
+}
+
+/// What [`block_forces`] returns.
+struct BlockForces<T> {
+    /// Forces on the four corners, per component.
+    f: [[Lanes<T>; 3]; 4],
+    /// Strain energies (with `ENERGY`).
+    tet_energy: Lanes<T>,
+    /// Energies of the fast faces whose elements the tets own (with `ENERGY`).
+    face_energy: Lanes<T>,
+    /// Per face, 1 in the lanes where it took the fast path, else 0.
+    fast: [Lanes<T>; 4],
+}
+
+impl<T: Real> BlockForces<T> {
+    /// Per lane, bit `f`: face `f` needs the slow path.
+    #[inline(always)]
+    fn slow(&self) -> [u8; LANES] {
+        let all = self.fast[0] * self.fast[1] * self.fast[2] * self.fast[3];
+        let mut bits = [0; LANES];
+        if all.0.iter().all(|v| *v == T::ONE) {
+            return bits;
+        }
+        for (face, fast) in self.fast.iter().enumerate() {
+            for (b, v) in bits.iter_mut().zip(fast.0) {
+                *b |= u8::from(v != T::ONE) << face;
+            }
+        }
+        bits
+    }
+}
+
+/// The four tets of `blk` with own corner displacements `own` (node
+/// `4 l + a` is corner `a` of lane `l`): the internal force of each tet
+/// (`f_a = V sigma grad N_a`) plus Eq. (1) of the fast faces.
+#[inline(always)]
+fn block_forces<T: Real, const ENERGY: bool, const AVX2: bool>(
+    blk: &TetBlock<T>,
+    own: &[[f64; 3]; 4 * LANES],
+    u: &[[f64; 3]],
+    lambda: Lanes<T>,
+    mu: Lanes<T>,
+    owned: &[Lanes<T>; 4],
+) -> BlockForces<T> {
+    let own = load_corners::<AVX2>(own);
+    let ua = own.map(|a| a.map(|x| Lanes(x.0.map(T::from_f64))));
+    let (f, tet_energy) = solid::internal_force(&blk.geo, lambda, mu, &ua);
+    let mut out = BlockForces {
+        f,
+        tet_energy,
+        face_energy: Lanes::ZERO,
+        fast: [Lanes::ZERO; 4],
+    };
+    face::<T, 0, ENERGY, AVX2>(blk, &own, u, owned, &mut out);
+    face::<T, 1, ENERGY, AVX2>(blk, &own, u, owned, &mut out);
+    face::<T, 2, ENERGY, AVX2>(blk, &own, u, owned, &mut out);
+    face::<T, 3, ENERGY, AVX2>(blk, &own, u, owned, &mut out);
+    out
+}
+
+/// Face `F` of the four tets (every partner index below `u.len()`, which
+/// the caller checks): Eq. (1) below onset, `f_own -= w K (u_p -
+/// u_own)` for each corner and its partner `p`, where the element is on
+/// the fast path; the others are marked slow. With `ENERGY`, the
+/// element's energy `w K |d|^2 / 2` is counted in the lanes where
+/// `owned[F]` is 1 (the tet owns the element).
+#[inline(always)]
+fn face<T: Real, const F: usize, const ENERGY: bool, const AVX2: bool>(
+    blk: &TetBlock<T>,
+    own: &[[Lanes<f64>; 3]; 4],
+    u: &[[f64; 3]],
+    owned: &[Lanes<T>; 4],
+    out: &mut BlockForces<T>,
+) {
+    let corners = FACE[F];
+    let mut d = [[Lanes::ZERO; 3]; 3];
+    let flat = u.as_flattened();
+    for (j, dj) in d.iter_mut().enumerate() {
+        // SAFETY: every partner of the block is a node of `u` (checked
+        // for the whole part at the start of the pass).
+        *dj = unsafe { jump::<T, AVX2>(flat, blk.partner_at[F][j], &own[corners[j]]) };
+    }
+    let d2 = [
+        d[0][0] * d[0][0] + d[0][1] * d[0][1] + d[0][2] * d[0][2],
+        d[1][0] * d[1][0] + d[1][1] * d[1][1] + d[1][2] * d[1][2],
+        d[2][0] * d[2][0] + d[2][1] * d[2][1] + d[2][2] * d[2][2],
+    ];
+    // 1 on the fast path, 0 where the element needs the kernel.
+    let fast = d2[0].max(d2[1]).max(d2[2]).lt_one(blk.limit2[F]);
+    let k = blk.stiffness[F] * fast;
+    for (j, dj) in d.iter().enumerate() {
+        let fc = &mut out.f[corners[j]];
+        for i in 0..3 {
+            fc[i] = fc[i] - k * dj[i];
+        }
+    }
+    if ENERGY {
+        let half_stiffness = Lanes::splat(T::HALF) * blk.stiffness[F] * owned[F];
+        out.face_energy = out.face_energy + half_stiffness * fast * (d2[0] + d2[1] + d2[2]);
+    }
+    out.fast[F] = fast;
+}
+
+/// Element `e` (owned by the part of `w`) through the kernel, into its
+/// slots.
+fn slow_element<'a, T: Real>(
+    own: &mut ElementShare<'a, T>,
+    cross: &mut ElementShare<'a, T>,
+    s: &Shared<'_, T>,
+    e: usize,
+    energy: bool,
+    out: &mut PassResult,
+) {
+    let share = if own.range.contains(&e) {
+        own
+    } else if cross.range.contains(&e) {
+        cross
+    } else {
+        return;
+    };
+    let k = e - share.range.start;
+    let c = &s.cohesive;
+    let (Some(state), Some(elastic), Some(forces)) = (
+        share.state.get_mut(POINTS * k..POINTS * (k + 1)),
+        share.elastic.get_mut(k..k + 1),
+        share.forces.get_mut(ELEMENT_NODES * k..ELEMENT_NODES * (k + 1)),
+    ) else {
+        return;
+    };
+    let chunk = CohesiveChunk {
+        nodes: &c.nodes[e..e + 1],
+        x0: &c.x0[e..e + 1],
+        weight: &c.weight[e..e + 1],
+        strength: &c.strength[POINTS * e..POINTS * (e + 1)],
+        state,
+        elastic,
+        limit2: &c.limit2[e..e + 1],
+        integration: Integration::Nodal,
+    };
+    let (en, counts) = cohesive::forces_by::<T, 1>(s.law, chunk, s.u, SlotForces { f: forces }, energy);
+    out.energy.cohesive += en.elastic;
+    out.energy.dissipated += en.dissipated;
+    out.rejected += counts.rejected;
+}

@@ -1,0 +1,269 @@
+//! The mechanical model: what it holds, its accessors and its
+//! conversion to another scalar type ([`Model::cast`]).
+
+use hfdem_kernel::{CohesiveLaw, CohesiveState, MIN_STRENGTH_FRACTION, Real};
+use rayon::prelude::*;
+
+use super::cohesive::{Cohesive, POINTS};
+use super::constraints::{Constraints, bc};
+use super::faces::Faces;
+use super::layout::{CHUNK, PARALLEL_PARTS, Part};
+use super::solid::{Elastic, TetGeometry};
+use super::team::TeamSlot;
+use crate::Error;
+
+/// The mechanical model: nodes, tets, cohesive elements and their
+/// connectivity, laid out for the explicit loop, with element data and
+/// node forces in `T` (see the module documentation for what is f64).
+#[derive(Debug, Clone)]
+pub struct Model<T = f64> {
+    /// Reference node positions (mm).
+    pub x0: Vec<[f64; 3]>,
+    /// Lumped nodal mass (tonne).
+    pub mass: Vec<f64>,
+    /// 1/mass, 0 for massless nodes.
+    pub inv_mass: Vec<f64>,
+    /// Boundary-condition flags ([`bc`]), read by [`Model::bc`] and set
+    /// by [`Model::update_bc`] (which keeps `constraints` in step).
+    pub(super) bc: Vec<u8>,
+    /// What [`Model::advance`] reads of `bc`.
+    pub(super) constraints: Constraints,
+    /// Displacement (mm), f64 whatever `T`: the increments `dt v` of a
+    /// step are far below the f32 resolution of `u` (see
+    /// [`crate::scene::Precision`]).
+    pub u: Vec<[f64; 3]>,
+    /// Velocity at the last half step (mm/s).
+    pub v: Vec<[f64; 3]>,
+    /// Tet corners.
+    pub tets: Vec<[u32; 4]>,
+    /// Tet geometry.
+    pub geo: Vec<TetGeometry<T>>,
+    /// Bulk material.
+    pub elastic: Elastic,
+    /// Cohesive elements.
+    pub cohesive: Cohesive<T>,
+    /// The point law.
+    pub law: CohesiveLaw<T>,
+    /// Internal (resisting) node forces of the last evaluation (N); after
+    /// [`Model::forces_then_advance`] by the face assembly, only those of
+    /// the `top` and `bottom` nodes (and of the tets with slow faces) are
+    /// the step's (the others were used for the update but not stored).
+    pub force: Vec<[T; 3]>,
+    /// Parallel parts.
+    pub parts: Vec<Part>,
+    /// Tets that use nodes of another part (through slots).
+    pub cross_tets: Vec<u32>,
+    /// Cohesive elements `cross_cohesive..` touch several parts (through slots).
+    pub cross_cohesive: usize,
+    /// Node forces of the crossing elements, per element node.
+    pub slots: Vec<[T; 3]>,
+    /// `[node - part's first node, slot]`: what each part's nodes gather,
+    /// part by part, in slot order.
+    pub gather: Vec<[u32; 2]>,
+    /// Nodes of the loaded top face (z = Lz).
+    pub top: Vec<u32>,
+    /// Nodes of the supported bottom face (z = 0).
+    pub bottom: Vec<u32>,
+    /// Specimen size (mm).
+    pub size: [f64; 3],
+    /// The face assembly, used when it applies (fully split mesh, nodal
+    /// rule, K1 = K2; see [`crate::solver::faces`]); `None`: element by
+    /// element, with slots for the elements crossing parts.
+    pub faces: Option<Faces<T>>,
+    /// The threads of the face assembly's passes ([`crate::solver::team`]).
+    pub(super) team: TeamSlot,
+}
+
+impl Model<f64> {
+    /// The same model with its element data, states, law and forces
+    /// rounded to `U` (nodes, masses, displacements and velocities stay
+    /// f64). A facet strength that rounding pushes just outside the range
+    /// `U`'s law admits is clamped to it (the f64 strengths are already
+    /// capped to the f64 law's limit); the fast-path limits and elastic
+    /// flags are recomputed in `U`. Fails if the law is not valid in `U`.
+    pub fn cast<U: Real>(&self) -> Result<Model<U>, Error> {
+        let law = CohesiveLaw::new(self.law.params().cast::<U>(), self.law.softening())?;
+        let limit = law.strength_limit();
+        let floor = limit * U::from_f64(MIN_STRENGTH_FRACTION);
+        let c = &self.cohesive;
+        let strength: Vec<U> = c
+            .strength
+            .iter()
+            .map(|s| {
+                let s = U::from_f64(*s);
+                if law.admits(s) { s } else { s.max(floor).min(limit) }
+            })
+            .collect();
+        let limit2: Vec<U> = strength
+            .chunks(POINTS)
+            .map(|s| {
+                let (d1, ds) = law.pure_onsets(s[0]);
+                let d = d1.min(ds);
+                d * d
+            })
+            .collect();
+        let to = |x: f64| U::from_f64(x);
+        let state: Vec<CohesiveState<U>> = c
+            .state
+            .iter()
+            .map(|s| CohesiveState {
+                max_opening: to(s.max_opening),
+                damage: to(s.damage),
+                dissipated: to(s.dissipated),
+            })
+            .collect();
+        let elastic = state
+            .chunks(POINTS)
+            .zip(&limit2)
+            .map(|(points, l2)| {
+                points
+                    .iter()
+                    .all(|s| s.damage <= U::ZERO && s.max_opening * s.max_opening < *l2)
+            })
+            .collect();
+        let geo: Vec<TetGeometry<U>> = self.geo.iter().map(|g| g.cast()).collect();
+        let cohesive = Cohesive {
+            nodes: c.nodes.clone(),
+            x0: c.x0.iter().map(|x| x.map(|p| p.map(to))).collect(),
+            weight: c.weight.iter().map(|w| to(*w)).collect(),
+            strength,
+            state,
+            elastic,
+            limit2,
+            source: c.source.clone(),
+            integration: c.integration,
+        };
+        let faces = self.faces.as_ref().and_then(|f| {
+            let reported = [self.top.as_slice(), self.bottom.as_slice()].concat();
+            let mut faces = Faces::build(
+                self.x0.len(),
+                &reported,
+                &self.tets,
+                &geo,
+                &self.parts,
+                &cohesive,
+                &law,
+            )?;
+            faces.isa = f.isa;
+            Some(faces)
+        });
+        Ok(Model {
+            x0: self.x0.clone(),
+            mass: self.mass.clone(),
+            inv_mass: self.inv_mass.clone(),
+            bc: self.bc.clone(),
+            constraints: self.constraints.clone(),
+            u: self.u.clone(),
+            v: self.v.clone(),
+            tets: self.tets.clone(),
+            geo,
+            elastic: self.elastic,
+            cohesive,
+            law,
+            force: self.force.iter().map(|f| f.map(to)).collect(),
+            parts: self.parts.clone(),
+            cross_tets: self.cross_tets.clone(),
+            cross_cohesive: self.cross_cohesive,
+            slots: self.slots.iter().map(|f| f.map(to)).collect(),
+            gather: self.gather.clone(),
+            top: self.top.clone(),
+            bottom: self.bottom.clone(),
+            size: self.size,
+            faces,
+            team: TeamSlot::default(),
+        })
+    }
+}
+
+impl<T: Real> Model<T> {
+    /// Threads the loop actually uses: the pool's, or 1 below
+    /// [`PARALLEL_PARTS`] parts.
+    pub fn threads_used(&self) -> usize {
+        if self.parts.len() >= PARALLEL_PARTS {
+            rayon::current_num_threads()
+        } else {
+            1
+        }
+    }
+
+    /// Bytes held by the model's arrays (nodes, tets, cohesive elements
+    /// and their states).
+    pub fn memory_bytes(&self) -> usize {
+        fn bytes<T>(v: &[T]) -> usize {
+            core::mem::size_of_val(v)
+        }
+        let c = &self.cohesive;
+        bytes(&self.x0)
+            + bytes(&self.mass)
+            + bytes(&self.inv_mass)
+            + bytes(&self.bc)
+            + self.constraints.memory_bytes()
+            + bytes(&self.u)
+            + bytes(&self.v)
+            + bytes(&self.force)
+            + bytes(&self.tets)
+            + bytes(&self.geo)
+            + bytes(&self.cross_tets)
+            + bytes(&self.slots)
+            + bytes(&self.gather)
+            + bytes(&c.nodes)
+            + bytes(&c.x0)
+            + bytes(&c.weight)
+            + bytes(&c.strength)
+            + bytes(&c.state)
+            + bytes(&c.elastic)
+            + bytes(&c.limit2)
+            + bytes(&c.source)
+            + self.faces.as_ref().map_or(0, |f| f.memory_bytes())
+    }
+
+    /// Total mass (tonne).
+    pub fn total_mass(&self) -> f64 {
+        self.mass.iter().sum()
+    }
+
+    /// Boundary-condition flags of every node ([`bc`]).
+    pub fn bc(&self) -> &[u8] {
+        &self.bc
+    }
+
+    /// Changes the boundary-condition flags (`edit` gets one per node)
+    /// and rebuilds what [`Model::advance`] derives from them.
+    pub fn update_bc(&mut self, edit: impl FnOnce(&mut [u8])) {
+        edit(&mut self.bc);
+        self.constraints = Constraints::new(&self.bc);
+    }
+
+    /// Kinetic energy `sum m v^2 / 2` (N mm) at the last full step, with
+    /// the velocity-Verlet full-step velocity `v(n+1) = v(n+1/2) - dt/2
+    /// f(n+1)/m` for free components (the stored velocity is a half step
+    /// behind; using it makes the balance err by O(dt) when the model
+    /// snaps). Fixed and driven components keep their prescribed values.
+    pub fn kinetic(&self, dt: f64) -> f64 {
+        let node = |i: usize| {
+            let (v, f, flag) = (self.v[i], self.force[i], self.bc[i]);
+            let mut k = 0.0;
+            for d in 0..3 {
+                let prescribed = flag & (1 << d) != 0 || (d == 2 && flag & bc::DRIVE_Z != 0);
+                let w = if prescribed {
+                    v[d]
+                } else {
+                    v[d] - 0.5 * dt * f[d].to_f64() * self.inv_mass[i]
+                };
+                k += w * w;
+            }
+            0.5 * self.mass[i] * k
+        };
+        let n = self.v.len();
+        let parts: Vec<f64> = (0..n.div_ceil(CHUNK))
+            .into_par_iter()
+            .map(|c| (c * CHUNK..((c + 1) * CHUNK).min(n)).map(node).sum())
+            .collect();
+        parts.iter().sum()
+    }
+
+    /// Sum of the internal z-forces over `nodes` (N), in list order.
+    pub fn force_z(&self, nodes: &[u32]) -> f64 {
+        nodes.iter().map(|i| self.force[*i as usize][2].to_f64()).sum()
+    }
+}

@@ -1,0 +1,148 @@
+//! The critical time step of the model: the largest eigenvalue of
+//! `M^-1 K` with the undamaged cohesive penalty, by power iteration and
+//! bounded by Gershgorin's theorem (see `docs/theory.md`).
+
+use super::cohesive;
+use super::model::Model;
+use super::solid;
+use crate::scene::Integration;
+
+impl Model<f64> {
+    /// Largest eigenvalue of `M^-1 K` (1/s^2) by power iteration, with the
+    /// undamaged cohesive penalty in its reference frame and the tets;
+    /// boundary conditions ignored (which can only raise it). Returns the
+    /// Rayleigh-quotient estimate (a lower bound that converges to the
+    /// eigenvalue) and the number of iterations.
+    pub fn omega2_power(&self, max_iter: usize, tol: f64) -> (f64, usize) {
+        let n = self.x0.len();
+        // Deterministic start: a smooth, non-special field.
+        let mut x: Vec<[f64; 3]> = (0..n)
+            .map(|i| [0, 1, 2].map(|d| ((i * 3 + d) as f64 * 0.754_877_666).fract() - 0.5))
+            .collect();
+        let sqrt_inv_m: Vec<f64> = self.inv_mass.iter().map(|v| v.sqrt()).collect();
+        let mut lambda = 0.0;
+        for it in 1..=max_iter {
+            let norm = x.iter().flatten().map(|v| v * v).sum::<f64>().sqrt();
+            for v in x.iter_mut().flatten() {
+                *v /= norm;
+            }
+            // y = M^-1/2 K M^-1/2 x.
+            let z: Vec<[f64; 3]> = x.iter().zip(&sqrt_inv_m).map(|(v, s)| v.map(|c| c * s)).collect();
+            let kz = self.linear_stiffness_apply(&z);
+            let y: Vec<[f64; 3]> = kz
+                .iter()
+                .zip(&sqrt_inv_m)
+                .map(|(v, s)| v.map(|c| c * s))
+                .collect();
+            let next: f64 = x
+                .iter()
+                .zip(&y)
+                .map(|(a, b)| a[0] * b[0] + a[1] * b[1] + a[2] * b[2])
+                .sum();
+            x = y;
+            if it > 10 && (next - lambda).abs() <= tol * next {
+                return (next, it);
+            }
+            lambda = next;
+        }
+        (lambda, max_iter)
+    }
+
+    /// Gershgorin upper bound on the largest eigenvalue of `M^-1 K`
+    /// (1/s^2): `max_i sum_j |K_ij| / m_i`, with `|K_ij|` bounded by the
+    /// sum over elements.
+    pub fn omega2_bound(&self) -> f64 {
+        let (lambda, mu) = self.elastic.lame();
+        let mut rows = vec![[0.0; 3]; self.x0.len()];
+        for (tet, g) in self.tets.iter().zip(&self.geo) {
+            let r = solid::stiffness_row_sums(g, lambda, mu);
+            for (k, v) in tet.iter().enumerate() {
+                for d in 0..3 {
+                    rows[*v as usize][d] += r[k][d];
+                }
+            }
+        }
+        let p = self.law.params();
+        let c = &self.cohesive;
+        for (e, nodes) in c.nodes.iter().enumerate() {
+            let frame = cohesive::Frame::of_triangle(&c.x0[e]);
+            // Point stiffness K1 n n^T + K2 (t1 t1^T + t2 t2^T), times w;
+            // nodal rule: node pair k only; Gauss: spread over all pairs.
+            let mut block = [[0.0; 3]; 3];
+            for (i, row) in block.iter_mut().enumerate() {
+                for (j, b) in row.iter_mut().enumerate() {
+                    *b = p.normal_stiffness * frame.n[i] * frame.n[j]
+                        + p.shear_stiffness * (frame.t1[i] * frame.t1[j] + frame.t2[i] * frame.t2[j]);
+                }
+            }
+            let abs_row = block.map(|r| r.iter().map(|v| v.abs()).sum::<f64>());
+            let w = c.weight[e];
+            // Each node couples to itself and its partner (nodal rule), or
+            // to all six with non-negative weights of the same sum (Gauss).
+            for v in nodes {
+                for d in 0..3 {
+                    rows[*v as usize][d] += 2.0 * w * abs_row[d];
+                }
+            }
+        }
+        rows.iter()
+            .zip(&self.inv_mass)
+            .map(|(r, im)| r.iter().fold(0.0f64, |a, b| a.max(*b)) * im)
+            .fold(0.0, f64::max)
+    }
+
+    /// `K z` for the linearised model (tets plus undamaged penalty in the
+    /// reference frames).
+    fn linear_stiffness_apply(&self, z: &[[f64; 3]]) -> Vec<[f64; 3]> {
+        let (lambda, mu) = self.elastic.lame();
+        let mut out = vec![[0.0; 3]; z.len()];
+        for (tet, g) in self.tets.iter().zip(&self.geo) {
+            let (f, _) = solid::internal_force(g, lambda, mu, &tet.map(|v| z[v as usize]));
+            for (k, v) in tet.iter().enumerate() {
+                for d in 0..3 {
+                    out[*v as usize][d] += f[k][d];
+                }
+            }
+        }
+        let p = self.law.params();
+        let c = &self.cohesive;
+        let gauss = c.integration == Integration::Gauss;
+        for (e, nodes) in c.nodes.iter().enumerate() {
+            let frame = cohesive::Frame::of_triangle(&c.x0[e]);
+            let w = c.weight[e];
+            let jump: [[f64; 3]; 3] =
+                [0, 1, 2].map(|k| [0, 1, 2].map(|d| z[nodes[3 + k] as usize][d] - z[nodes[k] as usize][d]));
+            const G: [[f64; 3]; 3] = [
+                [2.0 / 3.0, 1.0 / 6.0, 1.0 / 6.0],
+                [1.0 / 6.0, 2.0 / 3.0, 1.0 / 6.0],
+                [1.0 / 6.0, 1.0 / 6.0, 2.0 / 3.0],
+            ];
+            let point = |g: usize| -> [f64; 3] {
+                let d = if gauss {
+                    [0, 1, 2].map(|i| G[g][0] * jump[0][i] + G[g][1] * jump[1][i] + G[g][2] * jump[2][i])
+                } else {
+                    jump[g]
+                };
+                let o = frame.local(d);
+                frame.global(&hfdem_kernel::Traction {
+                    normal: p.normal_stiffness * o.normal,
+                    shear1: p.shear_stiffness * o.shear1,
+                    shear2: p.shear_stiffness * o.shear2,
+                })
+            };
+            let t = [point(0), point(1), point(2)];
+            for k in 0..3 {
+                let tk = if gauss {
+                    [0, 1, 2].map(|i| G[0][k] * t[0][i] + G[1][k] * t[1][i] + G[2][k] * t[2][i])
+                } else {
+                    t[k]
+                };
+                for d in 0..3 {
+                    out[nodes[k] as usize][d] -= w * tk[d];
+                    out[nodes[3 + k] as usize][d] += w * tk[d];
+                }
+            }
+        }
+        out
+    }
+}
