@@ -8,6 +8,9 @@
 //! system allocator puts large blocks 16 bytes past a page, where half of
 //! them do.
 
+// A global allocator is unsafe by contract (`GlobalAlloc`).
+#![allow(unsafe_code)]
+
 use std::alloc::{GlobalAlloc, Layout, System};
 
 /// A cache line (bytes).

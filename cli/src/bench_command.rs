@@ -33,7 +33,25 @@ pub struct BenchArgs {
     /// Instruction sets of the face-assembly loop to time (default: the
     /// best this CPU has).
     #[arg(long, value_enum, value_delimiter = ',')]
-    pub isa: Vec<Isa>,
+    pub isa: Vec<IsaArg>,
+}
+
+/// The values of `--isa` (the solver's [`Isa`] knows no command line).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum IsaArg {
+    /// The x86-64 baseline (SSE2).
+    Baseline,
+    /// AVX2.
+    Avx2,
+}
+
+impl From<IsaArg> for Isa {
+    fn from(a: IsaArg) -> Self {
+        match a {
+            IsaArg::Baseline => Isa::Baseline,
+            IsaArg::Avx2 => Isa::Avx2,
+        }
+    }
 }
 
 /// One timing.
@@ -133,7 +151,7 @@ pub fn run(args: &BenchArgs) -> Result<(), Error> {
     let isas = if args.isa.is_empty() {
         vec![Isa::detect()]
     } else {
-        args.isa.clone()
+        args.isa.iter().map(|i| Isa::from(*i)).collect()
     };
     if let Some(isa) = isas.iter().find(|i| !i.available()) {
         return Err(Error::InvalidValue {

@@ -4,6 +4,8 @@
 //! scene -> mesh -> insertion -> strengths -> explicit loop -> outputs/studies.
 //! The cohesive point law itself lives in the `hfdem-kernel` crate.
 
+#![deny(unsafe_code)]
+
 pub mod allocator;
 pub mod bench_command;
 pub mod disjoint_sets;

@@ -1,3 +1,5 @@
+#![deny(unsafe_code)]
+
 use clap::{Parser, Subcommand};
 
 /// Large blocks (the node arrays) on cache lines ([`hfdem::allocator`]).

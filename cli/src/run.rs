@@ -253,7 +253,7 @@ pub fn build_model(scene: &Scene, cmesh: &CohesiveMesh) -> Result<(Model, [f64; 
         elastic: scene.elastic(),
         law,
         strength: &strength,
-        integration: scene.cohesive.integration,
+        integration: scene.cohesive.integration.into(),
     };
     Ok((Model::new(cmesh, spec)?, range, capped))
 }

@@ -173,6 +173,15 @@ pub enum Integration {
     Gauss,
 }
 
+impl From<Integration> for crate::solver::cohesive::Rule {
+    fn from(i: Integration) -> Self {
+        match i {
+            Integration::Nodal => Self::Nodal,
+            Integration::Gauss => Self::Gauss,
+        }
+    }
+}
+
 /// Softening branch, by name.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]

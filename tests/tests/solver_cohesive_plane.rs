@@ -30,7 +30,8 @@
 
 use hfdem::insertion::{Region, insert};
 use hfdem::mesh::{BoxMethod, BoxSpec, box_mesh};
-use hfdem::scene::{Integration, Scene};
+use hfdem::scene::Scene;
+use hfdem::solver::cohesive::Rule;
 use hfdem::solver::cohesive::{Frame, POINTS};
 use hfdem::solver::solid::{self, Elastic};
 use hfdem::solver::{Model, ModelSpec};
@@ -81,7 +82,7 @@ fn one_plane_dissipates_g1c_area_and_follows_the_kernel() {
         elastic: Elastic::ALUMINA,
         law,
         strength: &strength,
-        integration: Integration::Nodal,
+        integration: Rule::Nodal,
     };
     let mut model = Model::new(&cmesh, spec).unwrap();
     let (omega2, _) = model.omega2_power(5000, 1e-9);

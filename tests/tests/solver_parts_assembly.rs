@@ -43,7 +43,7 @@ fn parts_and_slots_match_one_part() {
         elastic: scene.elastic(),
         law: parts.law,
         strength: &strength,
-        integration: scene.cohesive.integration,
+        integration: scene.cohesive.integration.into(),
     };
     let mut one = Model::with_part_tets(&cmesh, spec, usize::MAX).unwrap();
     assert!(parts.faces.is_some() && one.faces.is_some());

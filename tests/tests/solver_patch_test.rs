@@ -60,7 +60,7 @@ fn check(region: Region, integration: Integration) {
         elastic: Elastic::ALUMINA,
         law,
         strength: &strength,
-        integration,
+        integration: integration.into(),
     };
     let mut model = Model::new(&cmesh, spec).unwrap();
     for (u, x) in model.u.iter_mut().zip(&model.x0) {

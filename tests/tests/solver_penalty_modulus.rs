@@ -29,7 +29,8 @@
 
 use hfdem::insertion::{Region, insert};
 use hfdem::run::scene_mesh;
-use hfdem::scene::{Integration, Scene};
+use hfdem::scene::Scene;
+use hfdem::solver::cohesive::Rule;
 use hfdem::solver::{Model, ModelSpec, bc};
 use hfdem_kernel::CohesiveLaw;
 
@@ -56,7 +57,7 @@ fn apparent_modulus(region: Region, factor: f64) -> Measured {
             elastic: e,
             law,
             strength: &strength,
-            integration: Integration::Nodal,
+            integration: Rule::Nodal,
         },
     )
     .unwrap();

@@ -19,7 +19,8 @@
 
 use hfdem::insertion::{Region, insert};
 use hfdem::mesh::{BoxMethod, BoxSpec, box_mesh};
-use hfdem::scene::{Integration, Scene};
+use hfdem::scene::Scene;
+use hfdem::solver::cohesive::Rule;
 use hfdem::solver::solid::Elastic;
 use hfdem::solver::{Model, ModelSpec, bc};
 use hfdem_kernel::CohesiveLaw;
@@ -47,7 +48,7 @@ fn arrival(lateral_fixed: bool) -> Arrival {
         elastic: Elastic::ALUMINA,
         law: CohesiveLaw::new(scene.cohesive.params(), scene.cohesive.softening()).unwrap(),
         strength: &[],
-        integration: Integration::Nodal,
+        integration: Rule::Nodal,
     };
     let mut model = Model::new(&cmesh, spec).unwrap();
     if lateral_fixed {

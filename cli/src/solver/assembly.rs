@@ -6,15 +6,15 @@
 use hfdem_kernel::{CohesiveState, Real};
 use rayon::prelude::*;
 
-use super::central_difference::NodeUpdate;
+use super::central_difference::{self, NodeUpdate};
+use super::cohesive::Rule;
 use super::cohesive::{self, CohesiveChunk, NodeForces, POINTS, Scatter, SlotForces};
 use super::constraints::Constraints;
 use super::faces::{self, CohesiveData, ElementShare, PartFinish, PartPass, PassResult, Shared};
 use super::lanes::LANES;
-use super::layout::{CHUNK, Energy, PARALLEL_PARTS, Part, split_front};
+use super::layout::{Energy, PARALLEL_PARTS, Part, split_front};
 use super::model::Model;
 use super::solid;
-use crate::scene::Integration;
 
 impl<T: Real> Model<T> {
     /// Assembles the internal (resisting) forces of every tet and
@@ -302,54 +302,18 @@ impl<T: Real> Model<T> {
     }
 
     /// Central-difference update of every node with the assembled
-    /// forces: `v += dt (-f/m)`, `u += dt v`; fixed components stay at
-    /// zero and the top face moves with `v_top`. In f64 whatever `T`.
-    ///
-    /// One loop over all nodes (vectorised by the compiler, reading one
-    /// inverse mass per node), then the few prescribed components put
-    /// back: their displacements are saved before the loop and advanced
-    /// with their prescribed velocities, exactly what a per-component
-    /// test in the loop would give.
+    /// forces ([`central_difference::advance`]): `v += dt (-f/m)`,
+    /// `u += dt v`; fixed components stay at zero and the top face moves
+    /// with `v_top`. In f64 whatever `T`.
     pub fn advance(&mut self, dt: f64, v_top: f64) {
-        let c = &mut self.constraints;
-        let (saved_fixed, saved_driven) = c.saved.split_at_mut(c.fixed.len());
-        for (s, [i, d]) in saved_fixed.iter_mut().zip(&c.fixed) {
-            *s = self.u[*i as usize][*d as usize];
-        }
-        for (s, i) in saved_driven.iter_mut().zip(&c.driven) {
-            *s = self.u[*i as usize][2];
-        }
-        let update = |((u, v), (im, f)): NodeChunk<'_, T>| {
-            for (((u, v), im), f) in u.iter_mut().zip(v).zip(im).zip(f) {
-                for d in 0..3 {
-                    v[d] -= dt * f[d].to_f64() * im;
-                    u[d] += dt * v[d];
-                }
-            }
+        let nodes = central_difference::Nodes {
+            u: &mut self.u,
+            v: &mut self.v,
+            inv_mass: &self.inv_mass,
+            force: &self.force,
         };
-        if self.parts.len() >= PARALLEL_PARTS {
-            self.u
-                .par_chunks_mut(CHUNK)
-                .zip(self.v.par_chunks_mut(CHUNK))
-                .zip(self.inv_mass.par_chunks(CHUNK).zip(self.force.par_chunks(CHUNK)))
-                .for_each(update);
-        } else {
-            self.u
-                .chunks_mut(CHUNK)
-                .zip(self.v.chunks_mut(CHUNK))
-                .zip(self.inv_mass.chunks(CHUNK).zip(self.force.chunks(CHUNK)))
-                .for_each(update);
-        }
-        for (s, [i, d]) in saved_fixed.iter().zip(&c.fixed) {
-            let (i, d) = (*i as usize, *d as usize);
-            self.v[i][d] = 0.0;
-            self.u[i][d] = s + dt * 0.0;
-        }
-        for (s, i) in saved_driven.iter().zip(&c.driven) {
-            let i = *i as usize;
-            self.v[i][2] = v_top;
-            self.u[i][2] = s + dt * v_top;
-        }
+        let parallel = self.parts.len() >= PARALLEL_PARTS;
+        central_difference::advance(nodes, &mut self.constraints, dt, v_top, parallel);
     }
 }
 
@@ -444,12 +408,6 @@ impl<'a> PartNodes<'a> {
     }
 }
 
-/// A chunk of the node arrays for the node update: (u, v), (free 1/m, f).
-type NodeChunk<'a, T> = (
-    (&'a mut [[f64; 3]], &'a mut [[f64; 3]]),
-    (&'a [f64], &'a [[T; 3]]),
-);
-
 /// The read-only cohesive arrays of a model, to cut into work units.
 #[derive(Debug, Clone, Copy)]
 struct CohesiveArrays<'a, T> {
@@ -458,7 +416,7 @@ struct CohesiveArrays<'a, T> {
     weight: &'a [T],
     strength: &'a [T],
     limit2: &'a [T],
-    integration: Integration,
+    integration: Rule,
 }
 
 impl<'a, T: Real> CohesiveArrays<'a, T> {

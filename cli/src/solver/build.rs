@@ -5,6 +5,7 @@
 
 use hfdem_kernel::CohesiveLaw;
 
+use super::cohesive::Rule;
 use super::cohesive::{Cohesive, POINTS};
 use super::constraints::{Constraints, bc};
 use super::faces::Faces;
@@ -15,7 +16,6 @@ use super::solid::{Elastic, TetGeometry};
 use super::team::TeamSlot;
 use crate::Error;
 use crate::insertion::CohesiveMesh;
-use crate::scene::Integration;
 
 /// Inputs of [`Model::new`] besides the mesh.
 #[derive(Debug, Clone, Copy)]
@@ -27,7 +27,7 @@ pub struct ModelSpec<'a> {
     /// Normal strength of each cohesive element (MPa), already capped to the law's limit.
     pub strength: &'a [f64],
     /// Facet rule.
-    pub integration: Integration,
+    pub integration: Rule,
 }
 
 impl Model<f64> {

@@ -6,8 +6,88 @@
 
 use hfdem_kernel::Real;
 
-use super::constraints::constrain;
-use super::lanes::{LANES, Lanes, spread_nodes};
+use rayon::prelude::*;
+
+use super::constraints::{Constraints, constrain};
+use super::lanes::{Arith, Baseline, LANES, Lanes, Simd, spread_nodes};
+use super::layout::CHUNK;
+
+/// The central difference of one component, or of four side by side in
+/// [`Lanes`]: the velocity of the next half step `v - dt f / m` (`f` the
+/// internal, resisting force, `inv_mass` = 1/m) and the displacement
+/// `u + dt v` it carries to. Both updates below call it, so that the
+/// fused and the plain step are bitwise the same.
+#[inline(always)]
+pub fn step<A: Arith>(dt: A, u: A, v: A, f: A, inv_mass: A) -> (A, A) {
+    let v = v - dt * f * inv_mass;
+    (v, u + dt * v)
+}
+
+/// A chunk of the node arrays for [`advance`]: (u, v), (1/m, f).
+type NodeChunk<'a, T> = (
+    (&'a mut [[f64; 3]], &'a mut [[f64; 3]]),
+    (&'a [f64], &'a [[T; 3]]),
+);
+
+/// A whole model's node arrays for [`advance`].
+#[derive(Debug)]
+pub struct Nodes<'a, T> {
+    /// Displacements (updated in place).
+    pub u: &'a mut [[f64; 3]],
+    /// Velocities (updated).
+    pub v: &'a mut [[f64; 3]],
+    /// Inverse masses.
+    pub inv_mass: &'a [f64],
+    /// Internal forces.
+    pub force: &'a [[T; 3]],
+}
+
+/// The update of every node ([`step`] per component), then the
+/// prescribed components set ([`constrain`]) from the displacements
+/// they had before it, saved first. One loop over all the nodes, in
+/// chunks of [`CHUNK`] (in parallel with `parallel`), that the compiler
+/// vectorises, and the few constrained nodes after it.
+pub(crate) fn advance<T: Real>(
+    nodes: Nodes<'_, T>,
+    constraints: &mut Constraints,
+    dt: f64,
+    v_top: f64,
+    parallel: bool,
+) {
+    let Nodes {
+        u,
+        v,
+        inv_mass,
+        force,
+    } = nodes;
+    for (s, (i, _)) in constraints.saved.iter_mut().zip(&constraints.nodes) {
+        *s = u[*i as usize];
+    }
+    let update = |((u, v), (im, f)): NodeChunk<'_, T>| {
+        for (((u, v), im), f) in u.iter_mut().zip(v).zip(im).zip(f) {
+            for d in 0..3 {
+                (v[d], u[d]) = step(dt, u[d], v[d], f[d].to_f64(), *im);
+            }
+        }
+    };
+    if parallel {
+        u.par_chunks_mut(CHUNK)
+            .zip(v.par_chunks_mut(CHUNK))
+            .zip(inv_mass.par_chunks(CHUNK).zip(force.par_chunks(CHUNK)))
+            .for_each(update);
+    } else {
+        u.chunks_mut(CHUNK)
+            .zip(v.chunks_mut(CHUNK))
+            .zip(inv_mass.chunks(CHUNK).zip(force.chunks(CHUNK)))
+            .for_each(update);
+    }
+    for (saved, (i, flag)) in constraints.saved.iter().zip(&constraints.nodes) {
+        let i = *i as usize;
+        if let (Some(v), Some(u)) = (v.get_mut(i), u.get_mut(i)) {
+            constrain(*flag, dt, v_top, saved, v, u);
+        }
+    }
+}
 
 /// The node update fused into the passes (see
 /// [`crate::solver::Model::forces_then_advance`]), over one part's nodes:
@@ -49,7 +129,7 @@ impl NodeUpdate<'_> {
         ) else {
             return;
         };
-        advance_tet::<T, false>(self.dt, u, v, im, un, f);
+        advance_tet::<T, Baseline>(Baseline, self.dt, u, v, im, un, f);
         if let Some(bc) = self.bc.get(nodes) {
             for (a, flag) in bc.iter().enumerate() {
                 constrain(*flag, self.dt, self.v_top, &u[a], &mut v[a], &mut un[a]);
@@ -87,7 +167,7 @@ pub(crate) struct BlockUpdate<'a> {
 impl BlockUpdate<'_> {
     /// [`advance_tet`] of lane `l` with the block's forces `f`.
     #[inline(always)]
-    pub(crate) fn tet<T: Real, const AVX2: bool>(&mut self, l: usize, f: &[[T; 3]; 4 * LANES]) {
+    pub(crate) fn tet<T: Real, S: Simd>(&mut self, simd: S, l: usize, f: &[[T; 3]; 4 * LANES]) {
         let (u, v) = (self.u.as_chunks::<4>().0, self.v.as_chunks_mut::<4>().0);
         let (im, un) = (
             self.inv_mass.as_chunks::<4>().0,
@@ -100,7 +180,7 @@ impl BlockUpdate<'_> {
             un.get_mut(l),
             f.as_chunks::<4>().0.get(l),
         ) {
-            advance_tet::<T, AVX2>(self.dt, u, v, im, un, f);
+            advance_tet::<T, S>(simd, self.dt, u, v, im, un, f);
         }
     }
 
@@ -126,12 +206,12 @@ impl BlockUpdate<'_> {
 }
 
 /// The central-difference update of one tet's four nodes with their
-/// forces `f`: `v -= dt f / m`, `u_next = u + dt v`, the arithmetic of
-/// [`crate::solver::Model::advance`] (prescribed components are set
-/// afterwards, [`constrain`]), as twelve components in three [`Lanes`], so
-/// that the compiler vectorises it.
+/// forces `f` ([`step`], prescribed components set afterwards,
+/// [`constrain`]), as twelve components in three [`Lanes`], so that the
+/// compiler vectorises it.
 #[inline(always)]
-pub(crate) fn advance_tet<T: Real, const AVX2: bool>(
+pub(crate) fn advance_tet<T: Real, S: Simd>(
+    simd: S,
     dt: f64,
     u: &[[f64; 3]; 4],
     v: &mut [[f64; 3]; 4],
@@ -143,12 +223,11 @@ pub(crate) fn advance_tet<T: Real, const AVX2: bool>(
     // Components 4k .. 4k + 4 of the twelve (node = component / 3).
     let (u, v) = (u.as_flattened(), v.as_flattened_mut());
     let (un, f) = (un.as_flattened_mut(), f.as_flattened());
-    let im: [Lanes<f64>; 3] = spread_nodes::<AVX2>(im);
+    let im: [Lanes<f64>; 3] = spread_nodes(simd, im);
     for (k, im) in im.into_iter().enumerate() {
         let lanes = |x: &[f64]| Lanes(core::array::from_fn(|l| x[4 * k + l]));
         let f = Lanes(core::array::from_fn(|l| f[4 * k + l].to_f64()));
-        let vk = lanes(v) - dt * f * im;
-        let uk = lanes(u) + dt * vk;
+        let (vk, uk) = step(dt, lanes(u), lanes(v), f, im);
         v[4 * k..4 * k + 4].copy_from_slice(&vk.0);
         un[4 * k..4 * k + 4].copy_from_slice(&uk.0);
     }

@@ -1,5 +1,6 @@
-//! Boundary conditions of the nodes: the flags, decoded in one place
-//! ([`component`]), and what the node update needs of them.
+//! Boundary conditions of the nodes: the flags ([`bc`]), decoded in one
+//! place ([`component`]), and what the node update needs of them
+//! ([`Constraints`], [`constrain`]).
 
 use super::lanes::LANES;
 
@@ -15,16 +16,59 @@ pub mod bc {
     pub const DRIVE_Z: u8 = 8;
 }
 
-/// The boundary conditions as [`Model::advance`] applies them.
+/// What the flags prescribe for one component of a node.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Component {
+    /// Nothing: the component moves with its force.
+    Free,
+    /// At rest: `u = 0` from the start, `v = 0`.
+    Fixed,
+    /// Driven at the loading velocity (z of the top face, unless fixed).
+    Driven,
+}
+
+/// Component `d` (0, 1, 2 for x, y, z) of a node with flags `flag`: the
+/// one decoding of [`bc`] (a fixed component stays fixed even if it is
+/// also flagged driven).
+#[inline(always)]
+pub fn component(flag: u8, d: usize) -> Component {
+    if flag & (1 << d) != 0 {
+        Component::Fixed
+    } else if d == 2 && flag & bc::DRIVE_Z != 0 {
+        Component::Driven
+    } else {
+        Component::Free
+    }
+}
+
+/// A node's prescribed components after its update: fixed components at
+/// rest (`u_next = u + dt 0`), driven ones at `v_top` (`u_next = u + dt
+/// v_top`), from the displacements `u` before the step. Free components
+/// are left as the update wrote them.
+#[inline(always)]
+pub(crate) fn constrain(flag: u8, dt: f64, v_top: f64, u: &[f64; 3], v: &mut [f64; 3], un: &mut [f64; 3]) {
+    if flag == 0 {
+        return;
+    }
+    for d in 0..3 {
+        let velocity = match component(flag, d) {
+            Component::Free => continue,
+            Component::Fixed => 0.0,
+            Component::Driven => v_top,
+        };
+        v[d] = velocity;
+        un[d] = u[d] + dt * velocity;
+    }
+}
+
+/// The boundary conditions as the node update applies them.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct Constraints {
-    /// The fixed components, `[node, component]`.
-    pub(crate) fixed: Vec<[u32; 2]>,
-    /// The nodes whose z velocity is driven (and not fixed).
-    pub(crate) driven: Vec<u32>,
-    /// Their displacements before the update: the fixed ones, then the
-    /// driven ones.
-    pub(crate) saved: Vec<f64>,
+    /// The nodes with a flag, and their flags.
+    pub(crate) nodes: Vec<(u32, u8)>,
+    /// Their displacements before the update (written by the update of a
+    /// whole model, which updates in place).
+    pub(crate) saved: Vec<[f64; 3]>,
     /// Per block of `4 LANES` nodes (the face assembly's blocks of a
     /// fully split mesh): whether any of its nodes has a flag.
     pub(crate) blocks: Vec<bool>,
@@ -33,56 +77,52 @@ pub(crate) struct Constraints {
 impl Constraints {
     /// From the flags ([`bc`]) of the nodes.
     pub(crate) fn new(flags: &[u8]) -> Self {
-        let mut fixed = Vec::new();
-        let mut driven = Vec::new();
-        for (i, flag) in flags.iter().enumerate() {
-            for d in 0..3 {
-                if flag & (1 << d) != 0 {
-                    fixed.push([i as u32, d]);
-                }
-            }
-            if flag & bc::DRIVE_Z != 0 && flag & bc::FIX_Z == 0 {
-                driven.push(i as u32);
-            }
-        }
-        let saved = vec![0.0; fixed.len() + driven.len()];
+        let nodes: Vec<(u32, u8)> = flags
+            .iter()
+            .enumerate()
+            .filter(|(_, f)| **f != 0)
+            .map(|(i, f)| (i as u32, *f))
+            .collect();
         let blocks = flags
             .chunks(4 * LANES)
             .map(|b| b.iter().any(|f| *f != 0))
             .collect();
         Constraints {
-            fixed,
-            driven,
-            saved,
+            saved: vec![[0.0; 3]; nodes.len()],
+            nodes,
             blocks,
         }
     }
 
     /// Bytes held.
     pub(crate) fn memory_bytes(&self) -> usize {
-        core::mem::size_of_val(self.fixed.as_slice())
-            + core::mem::size_of_val(self.driven.as_slice())
+        core::mem::size_of_val(self.nodes.as_slice())
             + core::mem::size_of_val(self.saved.as_slice())
             + core::mem::size_of_val(self.blocks.as_slice())
     }
 }
 
-/// A node's prescribed components after its update, as
-/// [`crate::solver::Model::advance`] sets them: fixed components at
-/// rest (`u_next = u + dt 0`), a driven z (and not fixed) at `v_top`.
-#[inline(always)]
-pub(crate) fn constrain(flag: u8, dt: f64, v_top: f64, u: &[f64; 3], v: &mut [f64; 3], un: &mut [f64; 3]) {
-    if flag == 0 {
-        return;
-    }
-    for d in 0..3 {
-        if flag & (1 << d) != 0 {
-            v[d] = 0.0;
-            un[d] = u[d] + dt * 0.0;
-        }
-    }
-    if flag & bc::DRIVE_Z != 0 && flag & bc::FIX_Z == 0 {
-        v[2] = v_top;
-        un[2] = u[2] + dt * v_top;
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn component_decoding_works() {
+        assert_eq!(component(0, 2), Component::Free);
+        assert_eq!(component(bc::FIX_X, 0), Component::Fixed);
+        assert_eq!(component(bc::FIX_X, 1), Component::Free);
+        assert_eq!(component(bc::DRIVE_Z, 2), Component::Driven);
+        assert_eq!(component(bc::DRIVE_Z, 0), Component::Free);
+        assert_eq!(component(bc::DRIVE_Z | bc::FIX_Z, 2), Component::Fixed);
+        let (mut v, mut un) = ([1.0; 3], [2.0; 3]);
+        constrain(
+            bc::FIX_Y | bc::DRIVE_Z,
+            0.5,
+            4.0,
+            &[1.0, 1.0, 1.0],
+            &mut v,
+            &mut un,
+        );
+        assert_eq!((v, un), ([1.0, 0.0, 4.0], [2.0, 1.0, 3.0]));
     }
 }

@@ -96,10 +96,11 @@ impl<T: Real> Arith for Lanes<T> {
     const HALF: Self = Lanes([<T as Real>::HALF; LANES]);
 }
 
-/// Instruction set the element loops run with. The default build targets
-/// the x86-64 baseline (SSE2); [`Isa::detect`] picks AVX2 where the CPU
-/// has it. Both give bitwise the same results (see the module docs).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, serde::Serialize)]
+/// Instruction set the element loops run with, as asked for (by
+/// [`Isa::detect`] or a benchmark). The default build targets the x86-64
+/// baseline (SSE2); AVX2 is used where the CPU has it. Both give bitwise
+/// the same results (see the module docs).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Isa {
     /// Whatever the build targets (SSE2 on x86-64).
@@ -111,11 +112,11 @@ pub enum Isa {
 impl Isa {
     /// The best this CPU runs.
     pub fn detect() -> Self {
-        #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx2") {
-            return Isa::Avx2;
+        if Avx2::detect().is_some() {
+            Isa::Avx2
+        } else {
+            Isa::Baseline
         }
-        Isa::Baseline
     }
 
     /// Its name on the command line.
@@ -130,8 +131,51 @@ impl Isa {
     pub fn available(self) -> bool {
         match self {
             Isa::Baseline => true,
-            Isa::Avx2 => Isa::detect() == Isa::Avx2,
+            Isa::Avx2 => Avx2::detect().is_some(),
         }
+    }
+}
+
+/// Proof that this CPU runs AVX2: a zero-sized token that only
+/// [`Avx2::detect`] makes, and only where the CPU has AVX2. Code that
+/// holds one may call the AVX2 functions of [`avx2`].
+#[derive(Debug, Clone, Copy)]
+pub struct Avx2(());
+
+impl Avx2 {
+    /// The token, if this CPU has AVX2.
+    pub fn detect() -> Option<Self> {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            return Some(Avx2(()));
+        }
+        None
+    }
+}
+
+/// The x86-64 baseline (or whatever the build targets): no proof needed.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Baseline;
+
+/// The instruction set of a block loop, as a type: [`Baseline`] or
+/// [`Avx2`]. The loops are generic over it, and branch on
+/// [`Simd::avx2`], which is a constant of the type.
+pub trait Simd: Copy {
+    /// The AVX2 token, if this instruction set has one.
+    fn avx2(self) -> Option<Avx2>;
+}
+
+impl Simd for Baseline {
+    #[inline(always)]
+    fn avx2(self) -> Option<Avx2> {
+        None
+    }
+}
+
+impl Simd for Avx2 {
+    #[inline(always)]
+    fn avx2(self) -> Option<Avx2> {
+        Some(self)
     }
 }
 
@@ -142,8 +186,10 @@ pub(crate) struct LineAligned<X>(pub(crate) X);
 
 /// The block's forces (`f[a][i]`, lane `l`) written to its nodes (node
 /// `4 l + a`): 4 x 4 transposes in AVX2, lane by lane otherwise.
+#[allow(unsafe_code)] // The AVX2 data movement of `avx2`.
 #[inline(always)]
-pub(crate) fn store_corners<T: Real, const AVX2: bool>(
+pub(crate) fn store_corners<T: Real, S: Simd>(
+    simd: S,
     f: &[[Lanes<T>; 3]; 4],
     out: &mut [[T; 3]; 4 * LANES],
 ) {
@@ -158,11 +204,11 @@ pub(crate) fn store_corners<T: Real, const AVX2: bool>(
     }
     let lanes = &core::hint::black_box(&lanes).0;
     #[cfg(target_arch = "x86_64")]
-    if AVX2 {
+    if simd.avx2().is_some() {
         let (f, out): (&dyn Any, &mut dyn Any) = (lanes, out);
         if let (Some(f), Some(out)) = (f.downcast_ref(), out.downcast_mut()) {
-            // SAFETY: `AVX2` code runs only where the CPU has AVX2
-            // (`first_pass` checks before it calls `first_pass_avx2`).
+            // SAFETY: an `Avx2` token exists only where the CPU has
+            // AVX2 ([`Avx2::detect`]).
             unsafe { avx2::store_corners(f, out) };
             return;
         }
@@ -181,10 +227,11 @@ pub(crate) fn store_corners<T: Real, const AVX2: bool>(
 
 /// A tet's four inverse masses over its twelve components, as the three
 /// vectors of components `4 k .. 4 k + 4` (component `c` is node `c / 3`'s).
+#[allow(unsafe_code)] // The AVX2 data movement of `avx2`.
 #[inline(always)]
-pub(crate) fn spread_nodes<const AVX2: bool>(im: &[f64]) -> [Lanes<f64>; 3] {
+pub(crate) fn spread_nodes<S: Simd>(simd: S, im: &[f64]) -> [Lanes<f64>; 3] {
     #[cfg(target_arch = "x86_64")]
-    if let (true, Some(m)) = (AVX2, im.first_chunk()) {
+    if let (Some(_), Some(m)) = (simd.avx2(), im.first_chunk()) {
         // SAFETY: as in `store_corners`.
         return unsafe { avx2::spread_nodes(m) };
     }
@@ -193,10 +240,11 @@ pub(crate) fn spread_nodes<const AVX2: bool>(im: &[f64]) -> [Lanes<f64>; 3] {
 
 /// The block's own corner displacements per corner and component (lane
 /// `l` of `[a][i]`: node `4 l + a`).
+#[allow(unsafe_code)] // The AVX2 data movement of `avx2`.
 #[inline(always)]
-pub(crate) fn load_corners<const AVX2: bool>(own: &[[f64; 3]; 4 * LANES]) -> [[Lanes<f64>; 3]; 4] {
+pub(crate) fn load_corners<S: Simd>(simd: S, own: &[[f64; 3]; 4 * LANES]) -> [[Lanes<f64>; 3]; 4] {
     #[cfg(target_arch = "x86_64")]
-    if AVX2 {
+    if simd.avx2().is_some() {
         // SAFETY: as in `store_corners`.
         return unsafe { avx2::load_corners(own) };
     }
@@ -210,14 +258,16 @@ pub(crate) fn load_corners<const AVX2: bool>(own: &[[f64; 3]; 4 * LANES]) -> [[L
 ///
 /// # Safety
 /// `at[l] + 3 <= flat.len()` for every lane.
+#[allow(unsafe_code)] // The AVX2 data movement of `avx2`.
 #[inline(always)]
-pub(crate) unsafe fn jump<T: Real, const AVX2: bool>(
+pub(crate) unsafe fn jump<T: Real, S: Simd>(
+    simd: S,
     flat: &[f64],
     at: [u32; LANES],
     own: &[Lanes<f64>; 3],
 ) -> [Lanes<T>; 3] {
     #[cfg(target_arch = "x86_64")]
-    if AVX2 {
+    if simd.avx2().is_some() {
         // SAFETY: the CPU has AVX2 (as in `store_corners`); the offsets
         // are in bounds (the caller's promise).
         let d = unsafe { avx2::jump(flat, at, own) };

@@ -5,7 +5,7 @@ use hfdem_kernel::{CohesiveLaw, CohesiveState, MIN_STRENGTH_FRACTION, Real};
 use rayon::prelude::*;
 
 use super::cohesive::{Cohesive, POINTS};
-use super::constraints::{Constraints, bc};
+use super::constraints::{Component, Constraints, component};
 use super::faces::Faces;
 use super::layout::{CHUNK, PARALLEL_PARTS, Part};
 use super::solid::{Elastic, TetGeometry};
@@ -244,8 +244,7 @@ impl<T: Real> Model<T> {
             let (v, f, flag) = (self.v[i], self.force[i], self.bc[i]);
             let mut k = 0.0;
             for d in 0..3 {
-                let prescribed = flag & (1 << d) != 0 || (d == 2 && flag & bc::DRIVE_Z != 0);
-                let w = if prescribed {
+                let w = if component(flag, d) != Component::Free {
                     v[d]
                 } else {
                     v[d] - 0.5 * dt * f[d].to_f64() * self.inv_mass[i]

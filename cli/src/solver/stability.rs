@@ -2,10 +2,10 @@
 //! `M^-1 K` with the undamaged cohesive penalty, by power iteration and
 //! bounded by Gershgorin's theorem (see `docs/theory.md`).
 
-use super::cohesive;
+use super::cohesive::penalty::Penalty;
+use super::cohesive::{Frame, rule};
 use super::model::Model;
 use super::solid;
-use crate::scene::Integration;
 
 impl Model<f64> {
     /// Largest eigenvalue of `M^-1 K` (1/s^2) by power iteration, with the
@@ -62,19 +62,12 @@ impl Model<f64> {
                 }
             }
         }
-        let p = self.law.params();
+        let penalty = Penalty::of(&self.law.params());
         let c = &self.cohesive;
         for (e, nodes) in c.nodes.iter().enumerate() {
-            let frame = cohesive::Frame::of_triangle(&c.x0[e]);
             // Point stiffness K1 n n^T + K2 (t1 t1^T + t2 t2^T), times w;
             // nodal rule: node pair k only; Gauss: spread over all pairs.
-            let mut block = [[0.0; 3]; 3];
-            for (i, row) in block.iter_mut().enumerate() {
-                for (j, b) in row.iter_mut().enumerate() {
-                    *b = p.normal_stiffness * frame.n[i] * frame.n[j]
-                        + p.shear_stiffness * (frame.t1[i] * frame.t1[j] + frame.t2[i] * frame.t2[j]);
-                }
-            }
+            let block = penalty.matrix(&Frame::of_triangle(&c.x0[e]));
             let abs_row = block.map(|r| r.iter().map(|v| v.abs()).sum::<f64>());
             let w = c.weight[e];
             // Each node couples to itself and its partner (nodal rule), or
@@ -104,42 +97,21 @@ impl Model<f64> {
                 }
             }
         }
-        let p = self.law.params();
+        let penalty = Penalty::of(&self.law.params());
         let c = &self.cohesive;
-        let gauss = c.integration == Integration::Gauss;
+        let gauss = rule::gauss::<f64>();
         for (e, nodes) in c.nodes.iter().enumerate() {
-            let frame = cohesive::Frame::of_triangle(&c.x0[e]);
-            let w = c.weight[e];
+            let frame = Frame::of_triangle(&c.x0[e]);
             let jump: [[f64; 3]; 3] =
                 [0, 1, 2].map(|k| [0, 1, 2].map(|d| z[nodes[3 + k] as usize][d] - z[nodes[k] as usize][d]));
-            const G: [[f64; 3]; 3] = [
-                [2.0 / 3.0, 1.0 / 6.0, 1.0 / 6.0],
-                [1.0 / 6.0, 2.0 / 3.0, 1.0 / 6.0],
-                [1.0 / 6.0, 1.0 / 6.0, 2.0 / 3.0],
-            ];
-            let point = |g: usize| -> [f64; 3] {
-                let d = if gauss {
-                    [0, 1, 2].map(|i| G[g][0] * jump[0][i] + G[g][1] * jump[1][i] + G[g][2] * jump[2][i])
-                } else {
-                    jump[g]
-                };
-                let o = frame.local(d);
-                frame.global(&hfdem_kernel::Traction {
-                    normal: p.normal_stiffness * o.normal,
-                    shear1: p.shear_stiffness * o.shear1,
-                    shear2: p.shear_stiffness * o.shear2,
-                })
-            };
-            let t = [point(0), point(1), point(2)];
-            for k in 0..3 {
-                let tk = if gauss {
-                    [0, 1, 2].map(|i| G[0][k] * t[0][i] + G[1][k] * t[1][i] + G[2][k] * t[2][i])
-                } else {
-                    t[k]
-                };
+            let t = c
+                .integration
+                .points(&gauss, jump)
+                .map(|d| penalty.traction_in(&frame, d));
+            let f = c.integration.spread(&gauss, c.weight[e], &t);
+            for (v, fv) in nodes.iter().zip(&f) {
                 for d in 0..3 {
-                    out[nodes[k] as usize][d] -= w * tk[d];
-                    out[nodes[3 + k] as usize][d] += w * tk[d];
+                    out[*v as usize][d] += fv[d];
                 }
             }
         }

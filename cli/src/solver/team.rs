@@ -20,6 +20,9 @@
 //! the other core's), and a member whose home is cheaper (no damage
 //! there) still shares the rest.
 
+// The job of a round is shared with the workers with its lifetime erased.
+#![allow(unsafe_code)]
+
 use std::panic::{self, AssertUnwindSafe};
 use std::sync::atomic::{AtomicBool, AtomicU64, AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex, PoisonError};

@@ -16,8 +16,13 @@ use hfdem_kernel::{
     BlockInput, BlockOutput, CohesiveLaw, CohesiveState, Opening, Real, Traction, integrate_block,
 };
 
-use crate::scene::Integration;
+pub mod penalty;
+pub mod rule;
+
+pub use rule::Rule;
+
 use crate::solver::solid::{cross, dot};
+use penalty::Penalty;
 
 /// Integration points per facet (both rules).
 pub const POINTS: usize = 3;
@@ -71,14 +76,6 @@ impl<T: Real> Frame<T> {
     }
 }
 
-/// Shape functions of the 3-point Gauss rule at its points: point `g` has
-/// weight 2/3 at node `g` and 1/6 at the other two.
-const GAUSS: [[f64; 3]; 3] = [
-    [2.0 / 3.0, 1.0 / 6.0, 1.0 / 6.0],
-    [1.0 / 6.0, 2.0 / 3.0, 1.0 / 6.0],
-    [1.0 / 6.0, 1.0 / 6.0, 2.0 / 3.0],
-];
-
 /// The cohesive elements of a model, structure of arrays, in the loop's
 /// scalar type `T`.
 #[derive(Debug, Clone)]
@@ -102,7 +99,7 @@ pub struct Cohesive<T = f64> {
     /// Index of each element in the mesh's cohesive list.
     pub source: Vec<u32>,
     /// Rule.
-    pub integration: Integration,
+    pub integration: Rule,
 }
 
 /// Energies of a set of cohesive elements (N mm), summed in f64.
@@ -192,10 +189,10 @@ pub fn forces_by<T: Real, const B: usize>(
     mut force: impl Scatter<T>,
     energy: bool,
 ) -> (CohesiveEnergy, CohesiveCounts) {
-    let p = law.params();
-    let (k1, k2) = (p.normal_stiffness, p.shear_stiffness);
-    let isotropic = k1 == k2;
-    let gauss = GAUSS.map(|r| r.map(T::from_f64));
+    let penalty = Penalty::of(&law.params());
+    let isotropic = penalty.is_isotropic();
+    let rule = chunk.integration;
+    let gauss = rule::gauss::<T>();
     let mut out = CohesiveEnergy::default();
     let mut counts = CohesiveCounts::default();
     let n = chunk.nodes.len();
@@ -226,13 +223,7 @@ pub fn forces_by<T: Real, const B: usize>(
             // Reference position plus mean displacement of pair j, in f64.
             let mid =
                 |j: usize, i: usize| T::from_f64(chunk.x0[e][j][i].to_f64() + 0.5 * (ua[j][i] + ub[j][i]));
-            let d = match chunk.integration {
-                Integration::Nodal => jump,
-                Integration::Gauss => [0, 1, 2].map(|g| {
-                    let w = gauss[g];
-                    [0, 1, 2].map(|i| w[0] * jump[0][i] + w[1] * jump[1][i] + w[2] * jump[2][i])
-                }),
-            };
+            let d = rule.points(&gauss, jump);
             // Branch-free test of the three point jumps against the limit.
             let d2 = [dot(d[0], d[0]), dot(d[1], d[1]), dot(d[2], d[2])];
             let linear = chunk.elastic[e] && d2[0].max(d2[1]).max(d2[2]) < chunk.limit2[e];
@@ -244,18 +235,14 @@ pub fn forces_by<T: Real, const B: usize>(
                     Frame::of_triangle(&[0, 1, 2].map(|j| [0, 1, 2].map(|i| mid(j, i)))).n
                 };
                 let t = if isotropic {
-                    d.map(|dg| dg.map(|x| k1 * x))
+                    d.map(|dg| penalty::isotropic(penalty.normal, dg))
                 } else {
-                    d.map(|dg| {
-                        let dn = dot(dg, normal);
-                        [0, 1, 2].map(|i| k2 * dg[i] + (k1 - k2) * dn * normal[i])
-                    })
+                    d.map(|dg| penalty.traction(dg, normal))
                 };
-                force.add(e, nodes, &spread(chunk.integration, &gauss, w, &t));
+                force.add(e, nodes, &rule.spread(&gauss, w, &t));
                 if energy {
                     for g in 0..POINTS {
-                        let dn = dot(d[g], normal);
-                        out.elastic += (w * T::HALF * (k2 * d2[g] + (k1 - k2) * dn * dn)).to_f64();
+                        out.elastic += (w * penalty.energy(d2[g], dot(d[g], normal))).to_f64();
                         out.dissipated += (w * chunk.state[POINTS * e + g].dissipated).to_f64();
                     }
                 }
@@ -291,7 +278,7 @@ pub fn forces_by<T: Real, const B: usize>(
                 let w = chunk.weight[e];
                 let frame = &frames[k];
                 let t = [0, 1, 2].map(|g| frame.global(&traction[POINTS * k + g]));
-                force.add(e, &chunk.nodes[e], &spread(chunk.integration, &gauss, w, &t));
+                force.add(e, &chunk.nodes[e], &rule.spread(&gauss, w, &t));
                 let mut elastic = true;
                 for g in 0..POINTS {
                     let st = new[POINTS * k + g];
@@ -309,25 +296,6 @@ pub fn forces_by<T: Real, const B: usize>(
         start = end;
     }
     (out, counts)
-}
-
-/// Point tractions `t` (global) to the six node forces: nodal rule, pair
-/// `k` takes point `k`; Gauss rule, pair `k` takes `sum_g N_k(g) t_g`
-/// (`gauss`: [`GAUSS`] in `T`).
-#[inline(always)]
-fn spread<T: Real>(integration: Integration, gauss: &[[T; 3]; 3], w: T, t: &[[T; 3]; 3]) -> [[T; 3]; 6] {
-    let mut f = [[T::ZERO; 3]; 6];
-    for j in 0..3 {
-        let tj = match integration {
-            Integration::Nodal => t[j],
-            Integration::Gauss => {
-                [0, 1, 2].map(|i| gauss[0][j] * t[0][i] + gauss[1][j] * t[1][i] + gauss[2][j] * t[2][i])
-            }
-        };
-        f[j] = tj.map(|v| -w * v);
-        f[3 + j] = tj.map(|v| w * v);
-    }
-    f
 }
 
 /// Node forces being assembled: a slice of the model's force array that
@@ -398,7 +366,7 @@ pub struct CohesiveChunk<'a, T = f64> {
     /// Fast-path limits (see [`Cohesive::limit2`]).
     pub limit2: &'a [T],
     /// Rule.
-    pub integration: Integration,
+    pub integration: Rule,
 }
 
 #[cfg(test)]
@@ -406,7 +374,7 @@ mod tests {
     use super::*;
     use hfdem_kernel::{LawParams, Softening};
 
-    fn one(integration: Integration) -> Cohesive {
+    fn one(integration: Rule) -> Cohesive {
         Cohesive {
             nodes: vec![[0, 1, 2, 3, 4, 5]],
             x0: vec![[[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]],
@@ -439,7 +407,7 @@ mod tests {
 
     #[test]
     fn rigid_rotation_opens_nothing_works() {
-        for rule in [Integration::Nodal, Integration::Gauss] {
+        for rule in [Rule::Nodal, Rule::Gauss] {
             let mut c = one(rule);
             // Rotate both faces by 30 degrees about x: u = R x - x.
             let (s, co) = (0.5f64, 0.75f64.sqrt());
@@ -459,7 +427,7 @@ mod tests {
 
     #[test]
     fn uniform_opening_gives_uniform_traction_works() {
-        for rule in [Integration::Nodal, Integration::Gauss] {
+        for rule in [Rule::Nodal, Rule::Gauss] {
             let mut c = one(rule);
             let d = 1e-6;
             let mut u = vec![[0.0; 3]; 6];

@@ -6,10 +6,9 @@ use hfdem_kernel::Real;
 
 use super::first_pass::{ElementShare, PassResult, Shared};
 use super::{ELEMENT_NODES, FACE, FaceLinks, TetBlock};
-use crate::scene::Integration;
 use crate::solver::central_difference::BlockUpdate;
-use crate::solver::cohesive::{self, CohesiveChunk, POINTS, SlotForces};
-use crate::solver::lanes::{Arith, LANES, Lanes, LineAligned, jump, load_corners, store_corners};
+use crate::solver::cohesive::{self, CohesiveChunk, POINTS, Rule, SlotForces, penalty};
+use crate::solver::lanes::{Arith, LANES, Lanes, LineAligned, Simd, jump, load_corners, store_corners};
 use crate::solver::solid;
 
 /// A block's own memory in the first pass (node `4 l + a` is corner `a`
@@ -51,11 +50,11 @@ pub(crate) struct SlowWork<'p, 'a, T> {
 /// only used), its tets' nodes updated where their forces are complete,
 /// its slow bits written and its slow elements computed.
 #[inline(always)]
-pub(crate) fn block_pass<T: Real, const ENERGY: bool, const AVX2: bool>(
+pub(crate) fn block_pass<T: Real, const ENERGY: bool, S: Simd>(
     blk: &TetBlock<T>,
     io: BlockIo<'_, T>,
     at: BlockAt,
-    (lambda, mu): (Lanes<T>, Lanes<T>),
+    (simd, lambda, mu): (S, Lanes<T>, Lanes<T>),
     slow_work: &mut SlowWork<'_, '_, T>,
     s: &Shared<'_, T>,
     out: &mut PassResult,
@@ -73,7 +72,7 @@ pub(crate) fn block_pass<T: Real, const ENERGY: bool, const AVX2: bool>(
             }
         }
     }
-    let forces = block_forces::<T, ENERGY, AVX2>(blk, io.own, s.u, lambda, mu, &owned);
+    let forces = block_forces::<T, ENERGY, S>(simd, blk, io.own, s.u, lambda, mu, &owned);
     let slow = forces.slow();
     // The common case: no slow face in the block.
     let all_fast = slow == [0; LANES];
@@ -91,20 +90,20 @@ pub(crate) fn block_pass<T: Real, const ENERGY: bool, const AVX2: bool>(
     let mut update = io.update;
     if let (Some(up), true) = (update.as_mut(), all_fast && !io.keep) {
         let mut buffer = LineAligned([[T::ZERO; 3]; 4 * LANES]);
-        store_corners::<T, AVX2>(&f, &mut buffer.0);
+        store_corners::<T, S>(simd, &f, &mut buffer.0);
         for l in 0..LANES {
-            up.tet::<T, AVX2>(l, &buffer.0);
+            up.tet::<T, S>(simd, l, &buffer.0);
         }
         up.constrain(&[0; LANES]);
         return;
     }
-    store_corners::<T, AVX2>(&f, io.force);
+    store_corners::<T, S>(simd, &f, io.force);
     // The tets whose forces are complete (no slow face) update their
     // nodes now; the others in the second pass.
     if let Some(up) = update.as_mut() {
         for (l, bits) in slow.iter().enumerate() {
             if *bits == 0 {
-                up.tet::<T, AVX2>(l, io.force);
+                up.tet::<T, S>(simd, l, io.force);
             }
         }
         up.constrain(&slow);
@@ -163,7 +162,8 @@ impl<T: Real> BlockForces<T> {
 /// `4 l + a` is corner `a` of lane `l`): the internal force of each tet
 /// (`f_a = V sigma grad N_a`) plus Eq. (1) of the fast faces.
 #[inline(always)]
-fn block_forces<T: Real, const ENERGY: bool, const AVX2: bool>(
+fn block_forces<T: Real, const ENERGY: bool, S: Simd>(
+    simd: S,
     blk: &TetBlock<T>,
     own: &[[f64; 3]; 4 * LANES],
     u: &[[f64; 3]],
@@ -171,7 +171,7 @@ fn block_forces<T: Real, const ENERGY: bool, const AVX2: bool>(
     mu: Lanes<T>,
     owned: &[Lanes<T>; 4],
 ) -> BlockForces<T> {
-    let own = load_corners::<AVX2>(own);
+    let own = load_corners(simd, own);
     let ua = own.map(|a| a.map(|x| Lanes(x.0.map(T::from_f64))));
     let (f, tet_energy) = solid::internal_force(&blk.geo, lambda, mu, &ua);
     let mut out = BlockForces {
@@ -180,10 +180,10 @@ fn block_forces<T: Real, const ENERGY: bool, const AVX2: bool>(
         face_energy: Lanes::ZERO,
         fast: [Lanes::ZERO; 4],
     };
-    face::<T, 0, ENERGY, AVX2>(blk, &own, u, owned, &mut out);
-    face::<T, 1, ENERGY, AVX2>(blk, &own, u, owned, &mut out);
-    face::<T, 2, ENERGY, AVX2>(blk, &own, u, owned, &mut out);
-    face::<T, 3, ENERGY, AVX2>(blk, &own, u, owned, &mut out);
+    face::<T, 0, ENERGY, S>(simd, blk, &own, u, owned, &mut out);
+    face::<T, 1, ENERGY, S>(simd, blk, &own, u, owned, &mut out);
+    face::<T, 2, ENERGY, S>(simd, blk, &own, u, owned, &mut out);
+    face::<T, 3, ENERGY, S>(simd, blk, &own, u, owned, &mut out);
     out
 }
 
@@ -193,8 +193,10 @@ fn block_forces<T: Real, const ENERGY: bool, const AVX2: bool>(
 /// the fast path; the others are marked slow. With `ENERGY`, the
 /// element's energy `w K |d|^2 / 2` is counted in the lanes where
 /// `owned[F]` is 1 (the tet owns the element).
+#[allow(unsafe_code)] // The unchecked partner reads of `jump`.
 #[inline(always)]
-fn face<T: Real, const F: usize, const ENERGY: bool, const AVX2: bool>(
+fn face<T: Real, const F: usize, const ENERGY: bool, S: Simd>(
+    simd: S,
     blk: &TetBlock<T>,
     own: &[[Lanes<f64>; 3]; 4],
     u: &[[f64; 3]],
@@ -207,7 +209,7 @@ fn face<T: Real, const F: usize, const ENERGY: bool, const AVX2: bool>(
     for (j, dj) in d.iter_mut().enumerate() {
         // SAFETY: every partner of the block is a node of `u` (checked
         // for the whole part at the start of the pass).
-        *dj = unsafe { jump::<T, AVX2>(flat, blk.partner_at[F][j], &own[corners[j]]) };
+        *dj = unsafe { jump::<T, S>(simd, flat, blk.partner_at[F][j], &own[corners[j]]) };
     }
     let d2 = [
         d[0][0] * d[0][0] + d[0][1] * d[0][1] + d[0][2] * d[0][2],
@@ -218,14 +220,16 @@ fn face<T: Real, const F: usize, const ENERGY: bool, const AVX2: bool>(
     let fast = d2[0].max(d2[1]).max(d2[2]).lt_one(blk.limit2[F]);
     let k = blk.stiffness[F] * fast;
     for (j, dj) in d.iter().enumerate() {
+        let pull = penalty::isotropic(k, *dj);
         let fc = &mut out.f[corners[j]];
         for i in 0..3 {
-            fc[i] = fc[i] - k * dj[i];
+            fc[i] = fc[i] - pull[i];
         }
     }
     if ENERGY {
         let half_stiffness = Lanes::splat(T::HALF) * blk.stiffness[F] * owned[F];
-        out.face_energy = out.face_energy + half_stiffness * fast * (d2[0] + d2[1] + d2[2]);
+        let energy = penalty::isotropic_energy(half_stiffness * fast, d2[0] + d2[1] + d2[2]);
+        out.face_energy = out.face_energy + energy;
     }
     out.fast[F] = fast;
 }
@@ -264,7 +268,7 @@ fn slow_element<'a, T: Real>(
         state,
         elastic,
         limit2: &c.limit2[e..e + 1],
-        integration: Integration::Nodal,
+        integration: Rule::Nodal,
     };
     let (en, counts) = cohesive::forces_by::<T, 1>(s.law, chunk, s.u, SlotForces { f: forces }, energy);
     out.energy.cohesive += en.elastic;

@@ -6,7 +6,7 @@ use super::FaceLinks;
 use super::TetBlock;
 use super::block::{BlockAt, BlockIo, SlowWork, block_pass};
 use crate::solver::central_difference::{BlockUpdate, NodeUpdate};
-use crate::solver::lanes::{Isa, LANES, Lanes};
+use crate::solver::lanes::{Avx2, Baseline, Isa, LANES, Lanes, Simd};
 use crate::solver::layout::{Energy, Part};
 
 /// One part's share of the first pass.
@@ -91,38 +91,49 @@ pub struct PassResult {
 }
 
 /// First pass over one part: every tet's and face's fast-path force on
-/// its own nodes, and the slow elements it owns into their slots.
+/// its own nodes, and the slow elements it owns into their slots; in
+/// AVX2 if `isa` asks for it and the CPU has it.
 pub fn first_pass<T: Real>(w: PartPass<'_, T>, s: Shared<'_, T>, energy: bool, isa: Isa) -> PassResult {
-    #[cfg(target_arch = "x86_64")]
-    if isa == Isa::Avx2 && Isa::Avx2.available() {
-        // SAFETY: the CPU has AVX2 (checked just above).
-        return unsafe {
-            if energy {
-                first_pass_avx2::<T, true>(w, s)
-            } else {
-                first_pass_avx2::<T, false>(w, s)
-            }
+    if let (Isa::Avx2, Some(avx2)) = (isa, Avx2::detect()) {
+        return if energy {
+            first_pass_avx2::<T, true>(avx2, w, s)
+        } else {
+            first_pass_avx2::<T, false>(avx2, w, s)
         };
     }
-    let _ = isa;
     if energy {
-        first_pass_body::<T, true, false>(w, s)
+        first_pass_body::<T, true, Baseline>(Baseline, w, s)
     } else {
-        first_pass_body::<T, false, false>(w, s)
+        first_pass_body::<T, false, Baseline>(Baseline, w, s)
     }
 }
 
-/// [`first_pass_body`] compiled for AVX2.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-fn first_pass_avx2<T: Real, const ENERGY: bool>(w: PartPass<'_, T>, s: Shared<'_, T>) -> PassResult {
-    first_pass_body::<T, ENERGY, true>(w, s)
+/// [`first_pass_body`] compiled for AVX2, which the token proves the CPU
+/// has.
+#[allow(unsafe_code)]
+fn first_pass_avx2<T: Real, const ENERGY: bool>(
+    avx2: Avx2,
+    w: PartPass<'_, T>,
+    s: Shared<'_, T>,
+) -> PassResult {
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn compiled<T: Real, const ENERGY: bool>(avx2: Avx2, w: PartPass<'_, T>, s: Shared<'_, T>) -> PassResult {
+        first_pass_body::<T, ENERGY, Avx2>(avx2, w, s)
+    }
+    #[cfg(target_arch = "x86_64")]
+    // SAFETY: an `Avx2` token exists only where the CPU has AVX2.
+    return unsafe { compiled::<T, ENERGY>(avx2, w, s) };
+    #[cfg(not(target_arch = "x86_64"))]
+    first_pass_body::<T, ENERGY, Avx2>(avx2, w, s)
 }
 
-/// The first pass (see [`first_pass`]); `AVX2`: inlined only into
-/// [`first_pass_avx2`], so it may use [`crate::solver::lanes::avx2`].
+/// The first pass (see [`first_pass`]), in the instruction set of `S`
+/// (inlined into [`first_pass_avx2`] for [`Avx2`], whose data movement
+/// it then uses).
 #[inline(always)]
-fn first_pass_body<T: Real, const ENERGY: bool, const AVX2: bool>(
+fn first_pass_body<T: Real, const ENERGY: bool, S: Simd>(
+    simd: S,
     mut w: PartPass<'_, T>,
     s: Shared<'_, T>,
 ) -> PassResult {
@@ -136,7 +147,7 @@ fn first_pass_body<T: Real, const ENERGY: bool, const AVX2: bool>(
     // unchecked. A model whose arrays do not fit its parts (`u` cut
     // short, say) gets non-finite forces.
     let own_nodes = u.get(node0..node0 + 4 * n_tets);
-    let fits = w.max_partner as usize >= u.len()
+    let mismatched = w.max_partner as usize >= u.len()
         || own_nodes.is_none()
         || w.force.len() != 4 * n_tets
         || w.slow.len() != n_tets
@@ -152,7 +163,7 @@ fn first_pass_body<T: Real, const ENERGY: bool, const AVX2: bool>(
             ] != [4 * n_tets; 5]
                 || up.constrained.len() != n_tets.div_ceil(LANES)
         });
-    let Some(own_nodes) = own_nodes.filter(|_| !fits) else {
+    let Some(own_nodes) = own_nodes.filter(|_| !mismatched) else {
         w.force.fill([T::from_f64(f64::NAN); 3]);
         if let Some(up) = w.update.as_mut() {
             up.poison();
@@ -232,7 +243,7 @@ fn first_pass_body<T: Real, const ENERGY: bool, const AVX2: bool>(
             first: LANES * b,
             count: LANES,
         };
-        block_pass::<T, ENERGY, AVX2>(blk, io, at, (lambda, mu), &mut slow_work, &s, &mut out);
+        block_pass::<T, ENERGY, S>(blk, io, at, (simd, lambda, mu), &mut slow_work, &s, &mut out);
     }
     // A part's last block if it is not full: through copies padded with
     // zeros (zero geometry, stiffness and inverse mass in its blocks).
@@ -274,7 +285,7 @@ fn first_pass_body<T: Real, const ENERGY: bool, const AVX2: bool>(
             first: n_tets - count,
             count,
         };
-        block_pass::<T, ENERGY, AVX2>(blk, io, at, (lambda, mu), &mut slow_work, &s, &mut out);
+        block_pass::<T, ENERGY, S>(blk, io, at, (simd, lambda, mu), &mut slow_work, &s, &mut out);
         copy_front(force_tail, &force);
         copy_front(slow_tail, &slow);
         if let Some((_, tail)) = update.as_mut() {

@@ -38,11 +38,10 @@ pub use second_pass::{PartFinish, second_pass};
 
 use hfdem_kernel::{CohesiveLaw, Real};
 
-use super::cohesive::Cohesive;
+use super::cohesive::{Cohesive, Rule};
 use super::lanes::{Isa, LANES, Lanes};
 use super::layout::Part;
 use super::solid::TetGeometry;
-use crate::scene::Integration;
 
 /// Corners of face `f` of a tet: the three other than `f`, increasing.
 pub const FACE: [[usize; 3]; 4] = [[1, 2, 3], [0, 2, 3], [0, 1, 3], [0, 1, 2]];
@@ -132,7 +131,7 @@ impl<T: Real> Faces<T> {
         if !split
             || n_nodes != 4 * tets.len()
             || u32::try_from(3 * n_nodes).is_err()
-            || cohesive.integration != Integration::Nodal
+            || cohesive.integration != Rule::Nodal
             || p.normal_stiffness != p.shear_stiffness
             || parts.iter().any(|q| q.tets.start % LANES != 0)
         {

@@ -8,6 +8,9 @@
 //! unsafe to call from code not compiled for it): call them after
 //! checking the CPU has it ([`super::Isa::available`]).
 
+// AVX2 intrinsics: every function here is `#[target_feature]`.
+#![allow(unsafe_code)]
+
 use core::arch::x86_64::{
     __m128, __m256d, _mm_load_sd, _mm_loadh_pd, _mm_loadu_pd, _mm_loadu_ps, _mm_movehl_ps, _mm_movelh_ps,
     _mm_storeu_ps, _mm_unpackhi_ps, _mm_unpacklo_ps, _mm256_castpd128_pd256, _mm256_insertf128_pd,
