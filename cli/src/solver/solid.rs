@@ -234,4 +234,45 @@ mod tests {
         let (f0, w0) = internal_force(&g, lambda, mu, &[[1.0, 2.0, 3.0]; 4]);
         assert!(w0.abs() < 1e-12 && f0.iter().flatten().all(|v| v.abs() < 1e-6));
     }
+
+    #[test]
+    fn lanes_are_the_scalar_reference_bitwise_works() {
+        use crate::solver::lanes::{LANES, Lanes};
+        // Four different tets and displacements, side by side in lanes.
+        let tet = |l: usize| {
+            let s = 1.0 + 0.37 * l as f64;
+            let mut x = UNIT.map(|p| p.map(|c| c * s));
+            x[3][0] += 0.11 * l as f64;
+            TetGeometry::new(l, x).unwrap()
+        };
+        let disp = |l: usize| {
+            [0, 1, 2, 3].map(|a| [0, 1, 2].map(|i| (((7 * l + 3 * a + i) as f64) * 0.618).fract() * 1e-3))
+        };
+        let (lambda, mu) = Elastic::ALUMINA.lame();
+        let mut geo = TetGeometry {
+            grad: [[Lanes([0.0; LANES]); 3]; 4],
+            volume: Lanes([0.0; LANES]),
+        };
+        let mut u = [[Lanes([0.0; LANES]); 3]; 4];
+        for l in 0..LANES {
+            let (g, d) = (tet(l), disp(l));
+            for ((ga, ua), (gs, ds)) in geo.grad.iter_mut().zip(&mut u).zip(g.grad.iter().zip(&d)) {
+                for i in 0..3 {
+                    ga[i].0[l] = gs[i];
+                    ua[i].0[l] = ds[i];
+                }
+            }
+            geo.volume.0[l] = g.volume;
+        }
+        let (fl, el) = internal_force(&geo, Lanes::splat(lambda), Lanes::splat(mu), &u);
+        for l in 0..LANES {
+            let (f, e) = internal_force(&tet(l), lambda, mu, &disp(l));
+            assert_eq!(e.to_bits(), el.0[l].to_bits(), "lane {l}");
+            for (fa, fla) in f.iter().zip(&fl) {
+                for (x, y) in fa.iter().zip(fla) {
+                    assert_eq!(x.to_bits(), y.0[l].to_bits(), "lane {l}");
+                }
+            }
+        }
+    }
 }

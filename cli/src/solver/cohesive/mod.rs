@@ -441,4 +441,48 @@ mod tests {
             assert!((f[3][2] - f[4][2]).abs() < 1e-12 && (f[0][2] + f[3][2]).abs() < 1e-12);
         }
     }
+
+    #[test]
+    fn elastic_fast_path_is_the_kernel_below_onset_works() {
+        // The same element below onset, once on the fast path and once
+        // forced through the kernel (its elastic flag cleared), in both
+        // rules, with K1 = K2 (no frame) and K1 != K2.
+        for shear in [4.6e7, 2.0e7] {
+            let mut p = LawParams::PAPER;
+            p.shear_stiffness = shear;
+            let law = CohesiveLaw::new(p, Softening::Linear).unwrap();
+            for rule in [Rule::Nodal, Rule::Gauss] {
+                let mut u = vec![[0.0; 3]; 6];
+                for (k, node) in u.iter_mut().enumerate().skip(3) {
+                    *node = [1e-6 * k as f64, -2e-6, 3e-6 + 1e-7 * k as f64];
+                }
+                let run = |elastic: bool| {
+                    let mut c = one(rule);
+                    c.elastic[0] = elastic;
+                    let mut f = [[0.0; 3]; 6];
+                    let chunk = CohesiveChunk {
+                        nodes: &c.nodes,
+                        x0: &c.x0,
+                        weight: &c.weight,
+                        strength: &c.strength,
+                        state: &mut c.state,
+                        elastic: &mut c.elastic,
+                        limit2: &c.limit2,
+                        integration: c.integration,
+                    };
+                    let (e, _) = forces(&law, chunk, &u, NodeForces { f: &mut f, offset: 0 }, true);
+                    (f, e, c.state[0].damage)
+                };
+                let (fast, e_fast, _) = run(true);
+                let (kernel, e_kernel, damage) = run(false);
+                assert_eq!(damage, 0.0, "the test must stay below onset");
+                let scale = kernel.iter().flatten().fold(0.0f64, |a, b| a.max(b.abs()));
+                assert!(scale > 0.0);
+                for (a, b) in fast.iter().flatten().zip(kernel.iter().flatten()) {
+                    assert!((a - b).abs() <= 1e-12 * scale, "{rule:?} K2 {shear}: {a} {b}");
+                }
+                assert!((e_fast.elastic - e_kernel.elastic).abs() <= 1e-12 * e_kernel.elastic);
+            }
+        }
+    }
 }

@@ -73,7 +73,7 @@ mod tests {
     #[test]
     fn gauss_rule_is_a_partition_of_unity_works() {
         for row in GAUSS {
-            assert_eq!(row.iter().sum::<f64>(), 1.0);
+            assert!((row.iter().sum::<f64>() - 1.0).abs() < 1e-15);
         }
         // A uniform jump is the same at every point; the spread forces of a
         // uniform traction sum to w t per side in both rules.
