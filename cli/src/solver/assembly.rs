@@ -24,9 +24,20 @@ impl<T: Real> Model<T> {
     /// elastic and dissipated energies (kinetic left at 0). Returns the
     /// energies and the number of cohesive points the kernel rejected.
     pub fn compute_forces(&mut self, energy: bool) -> (Energy, usize) {
-        if self.faces.is_some() {
-            return self.compute_forces_by_faces(energy, None);
+        let (mut e, rejected) = if self.faces.is_some() {
+            self.compute_forces_by_faces(energy, None)
+        } else {
+            self.compute_forces_by_elements(energy)
+        };
+        if !self.contributors.is_empty() {
+            e.other = self.contributors.add_forces(&self.u, &mut self.force, energy);
         }
+        (e, rejected)
+    }
+
+    /// [`Model::compute_forces`] of the tets and facets element by
+    /// element (see the module docs).
+    fn compute_forces_by_elements(&mut self, energy: bool) -> (Energy, usize) {
         let (lambda, mu) = self.elastic.lame();
         let (lambda, mu) = (T::from_f64(lambda), T::from_f64(mu));
         let u = &self.u;
@@ -285,11 +296,12 @@ impl<T: Real> Model<T> {
     /// in one pass over the nodes where the face assembly applies (each
     /// tet's nodes are updated as soon as their forces are complete, into
     /// a second displacement buffer, since the other tets still read the
-    /// old displacements). Where it applies, the forces are stored only
+    /// old displacements; not with [`Model::contributors`]). Where it
+    /// applies, the forces are stored only
     /// for the `top` and `bottom` nodes and the tets with slow faces (see
     /// [`Model::force`]). Returns the points the kernel rejected.
     pub fn forces_then_advance(&mut self, dt: f64, v_top: f64) -> usize {
-        if self.faces.is_none() {
+        if self.faces.is_none() || !self.contributors.is_empty() {
             let (_, rejected) = self.compute_forces(false);
             self.advance(dt, v_top);
             return rejected;

@@ -9,6 +9,7 @@ use hfdem_kernel::CohesiveLaw;
 
 use super::cohesive::{Cohesive, POINTS, Rule};
 use super::constraints::{Constraints, bc};
+use super::contributor::Contributors;
 use super::faces::Faces;
 use super::lanes::LANES;
 use super::layout::{PART_TETS, Part};
@@ -94,6 +95,7 @@ impl Model<f64> {
             bottom: supports.bottom,
             size: supports.size,
             faces,
+            contributors: Contributors::default(),
             team: TeamSlot::default(),
         })
     }

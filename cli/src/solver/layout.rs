@@ -45,12 +45,21 @@ pub struct Energy {
     pub kinetic: f64,
     /// Dissipated by cohesive damage.
     pub dissipated: f64,
+    /// Stored or dissipated by the other force contributors
+    /// ([`super::contributor`]; none in the paper's scene).
+    #[serde(skip_serializing_if = "is_zero")]
+    pub other: f64,
+}
+
+/// For [`Energy::other`]'s serialization.
+fn is_zero(x: &f64) -> bool {
+    *x == 0.0
 }
 
 impl Energy {
     /// Everything stored or dissipated.
     pub fn total(&self) -> f64 {
-        self.tets + self.cohesive + self.kinetic + self.dissipated
+        self.tets + self.cohesive + self.kinetic + self.dissipated + self.other
     }
 }
 

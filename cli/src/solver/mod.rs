@@ -12,7 +12,8 @@
 //!   [`cohesive`] (cohesive facets through the kernel's point law, with
 //!   the undamaged penalty in [`cohesive::penalty`] and the facet rules
 //!   in [`cohesive::rule`]) and [`faces`] (the fused owner-computes
-//!   assembly of a fully split mesh, tets and facets four at a time).
+//!   assembly of a fully split mesh, tets and facets four at a time);
+//!   any other force joins as a [`contributor::Contributor`].
 //! - Top, the model: [`model`] (what it holds, and its conversion to
 //!   f32), [`build`] (its construction from a cohesive mesh, in named
 //!   steps), [`assembly`] (which contributor computes which forces, and
@@ -48,6 +49,7 @@ pub mod build;
 pub mod central_difference;
 pub mod cohesive;
 pub mod constraints;
+pub mod contributor;
 pub mod faces;
 pub mod lanes;
 pub mod layout;

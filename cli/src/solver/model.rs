@@ -6,6 +6,7 @@ use rayon::prelude::*;
 
 use super::cohesive::{Cohesive, POINTS};
 use super::constraints::{Component, Constraints, component};
+use super::contributor::Contributors;
 use super::faces::Faces;
 use super::layout::{CHUNK, PARALLEL_PARTS, Part};
 use super::solid::{Elastic, TetGeometry};
@@ -70,6 +71,9 @@ pub struct Model<T = f64> {
     /// rule, K1 = K2; see [`crate::solver::faces`]); `None`: element by
     /// element, with slots for the elements crossing parts.
     pub faces: Option<Faces<T>>,
+    /// The forces beyond the tets and facets ([`super::contributor`]):
+    /// none in the paper's scene.
+    pub contributors: Contributors,
     /// The threads of the face assembly's passes ([`crate::solver::team`]).
     pub(super) team: TeamSlot,
 }
@@ -170,6 +174,7 @@ impl Model<f64> {
             bottom: self.bottom.clone(),
             size: self.size,
             faces,
+            contributors: self.contributors.clone(),
             team: TeamSlot::default(),
         })
     }

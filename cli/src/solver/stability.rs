@@ -78,6 +78,7 @@ impl Model<f64> {
                 }
             }
         }
+        self.contributors.stiffness_rows(&mut rows);
         rows.iter()
             .zip(&self.inv_mass)
             .map(|(r, im)| r.iter().fold(0.0f64, |a, b| a.max(*b)) * im)
@@ -115,6 +116,7 @@ impl Model<f64> {
                 }
             }
         }
+        self.contributors.stiffness_apply(z, &mut out);
         out
     }
 }
