@@ -24,6 +24,7 @@ pub mod run_command;
 pub mod scene;
 pub mod solid;
 pub mod strength;
+pub mod strength_stats;
 pub mod strengths_command;
 pub mod study;
 pub mod study_command;

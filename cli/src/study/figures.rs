@@ -1,12 +1,15 @@
 //! The studies' figures: x-y charts of lines, markers, error bars and
 //! histogram bars, optionally on log axes, as PNG and SVG (plotters, with
-//! the vendored DejaVu Sans so PNG text needs no system fonts).
+//! the vendored DejaVu Sans so PNG text needs no system fonts), and the
+//! Eq. (8) strength histogram of Figures 2 and 5 ([`strength_histogram`],
+//! also drawn by `hfdem strengths --plot`).
 
 use std::path::Path;
 
 use plotters::prelude::*;
 
 use crate::Error;
+use crate::strength_stats::StrengthStats;
 
 /// How a series is drawn.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -330,6 +333,51 @@ pub fn mean_and_spread(label: &str, color: usize, groups: &[(f64, Vec<f64>)]) ->
             points: bars,
         },
     ]
+}
+
+/// Figures 2 and 5: the histogram of a Monte Carlo sample of Eq. (8)
+/// strengths against the Eq. (8) density, as `dir/stem.png` and `.svg`.
+pub fn strength_histogram(dir: &Path, stem: &str, title: &str, stats: &StrengthStats) -> Result<(), Error> {
+    let width = stats.histogram.first().map_or(1.0, |h| h[1] - h[0]);
+    let bars = Series {
+        label: format!(
+            "Monte Carlo, {} samples ({:.2} % below {} MPa)",
+            stats.samples,
+            100.0 * stats.fraction_below,
+            stats.threshold_mpa
+        ),
+        color: 1,
+        kind: Kind::Bars(width),
+        points: stats
+            .histogram
+            .iter()
+            .map(|h| (0.5 * (h[0] + h[1]), h[2]))
+            .collect(),
+    };
+    let density = Series {
+        label: "Eq. (8) density".into(),
+        color: 2,
+        kind: Kind::Line,
+        points: stats
+            .histogram
+            .iter()
+            .map(|h| (0.5 * (h[0] + h[1]), h[3]))
+            .collect(),
+    };
+    plot(
+        dir,
+        stem,
+        &Chart {
+            title,
+            x_label: "facet strength (MPa)",
+            y_label: "probability density (1/MPa)",
+            log_x: false,
+            log_y: false,
+            y_from_zero: true,
+            x_range: None,
+        },
+        &[bars, density],
+    )
 }
 
 #[cfg(test)]

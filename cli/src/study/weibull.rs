@@ -2,18 +2,17 @@
 //! realizations on one mesh -> Figure 5 (Monte Carlo facet strengths
 //! against the Eq. (8) density at the Case 2 facet area, with the fraction
 //! below 350 MPa), Figure 6a (stress-strain curves), Figure 6b (strength
-//! and elastic modulus against m0). [`histogram_figure`] also draws Figure
-//! 2 for `hfdem strengths --plot`.
+//! and elastic modulus against m0).
 
 use std::fmt::Write as _;
 use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
-use super::figures::{Chart, Kind, Series, mean_and_spread, plot};
+use super::figures::{Chart, Kind, Series, mean_and_spread, plot, strength_histogram};
 use super::{Ensemble, GroupStats, Record, RunSpec, group_table, report_header, tag};
 use crate::Error;
-use crate::strengths_command::{StrengthStats, StrengthsArgs, histogram_csv, statistics};
+use crate::strength_stats::{StrengthSample, histogram_csv, statistics};
 
 /// Figure 5: the paper's fractions of facets below 350 MPa for m0 = 9..13
 /// (A = 0.01268 mm^2, m_a = -11).
@@ -40,51 +39,6 @@ pub struct WeibullStudy {
     pub samples: usize,
     /// Histogram bins of Figure 5.
     pub bins: usize,
-}
-
-/// Draws a histogram of Eq. (8) samples against the density (Figures 2
-/// and 5) as `dir/stem.png` and `.svg`.
-pub fn histogram_figure(dir: &Path, stem: &str, title: &str, stats: &StrengthStats) -> Result<(), Error> {
-    let width = stats.histogram.first().map_or(1.0, |h| h[1] - h[0]);
-    let bars = Series {
-        label: format!(
-            "Monte Carlo, {} samples ({:.2} % below {} MPa)",
-            stats.samples,
-            100.0 * stats.fraction_below,
-            stats.threshold_mpa
-        ),
-        color: 1,
-        kind: Kind::Bars(width),
-        points: stats
-            .histogram
-            .iter()
-            .map(|h| (0.5 * (h[0] + h[1]), h[2]))
-            .collect(),
-    };
-    let density = Series {
-        label: "Eq. (8) density".into(),
-        color: 2,
-        kind: Kind::Line,
-        points: stats
-            .histogram
-            .iter()
-            .map(|h| (0.5 * (h[0] + h[1]), h[3]))
-            .collect(),
-    };
-    plot(
-        dir,
-        stem,
-        &Chart {
-            title,
-            x_label: "facet strength (MPa)",
-            y_label: "probability density (1/MPa)",
-            log_x: false,
-            log_y: false,
-            y_from_zero: true,
-            x_range: None,
-        },
-        &[bars, density],
-    )
 }
 
 impl WeibullStudy {
@@ -120,21 +74,19 @@ impl WeibullStudy {
         Ok(specs)
     }
 
-    fn strength_args(&self, m0: f64) -> StrengthsArgs {
-        let w = &self.ensemble.base.weibull;
-        StrengthsArgs {
-            m0,
-            ma: w.area_modulus,
+    /// The Monte Carlo sample of Figure 5 for `m0`: the base scene's
+    /// Eq. (8) parameters at the Figure 5 facet area, 350 MPa threshold.
+    fn figure5_sample(&self, m0: f64) -> StrengthSample {
+        StrengthSample {
+            weibull: hfdem_kernel::WeibullParams {
+                modulus: m0,
+                ..self.ensemble.base.weibull.params()
+            },
             area: self.figure5_area,
-            a0: w.ref_area,
-            sigma0: w.scale,
             threshold: 350.0,
             samples: self.samples,
             bins: self.bins,
             seed: self.ensemble.first_seed,
-            csv: None,
-            json: false,
-            plot: None,
         }
     }
 
@@ -152,13 +104,13 @@ impl WeibullStudy {
             String::from("m0,area_mm2,m_a,samples,fraction_below_350,cdf_below_350,paper_fraction\n");
         let mut table5 = Vec::new();
         for (k, &m0) in self.moduli.iter().enumerate() {
-            let s = statistics(&self.strength_args(m0))?;
+            let s = statistics(&self.figure5_sample(m0))?;
             crate::output::write_text(
                 dir,
                 &format!("fig5_histogram_m0-{}.csv", tag(m0)),
                 &histogram_csv(&s),
             )?;
-            histogram_figure(
+            strength_histogram(
                 dir,
                 &format!("fig5_m0-{}", tag(m0)),
                 &format!(
