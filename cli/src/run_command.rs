@@ -163,7 +163,7 @@ pub fn execute(args: &RunArgs) -> Result<(), Error> {
         if args.quiet {
             run(&scene, &mut Quiet, true)
         } else {
-            let expected = 1.2 * scene.cohesive.normal_strength / scene.material.youngs_modulus;
+            let expected = 1.2 * scene.onset_strain();
             let bar = ProgressBar::new((expected * 1e6) as u64);
             bar.set_style(
                 ProgressStyle::with_template("{elapsed_precise} [{bar:30}] strain {pos}e-6 {msg} ETA {eta}")

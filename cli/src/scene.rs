@@ -192,9 +192,20 @@ pub struct CohesiveScene {
     pub normal_stiffness: f64,
     /// K2 = K3 (N/mm^3).
     pub shear_stiffness: f64,
-    /// Reference normal strength (MPa); each facet's own strength comes from Eq. (8).
+    /// sigma_0 of the law, the reference normal strength (MPa). It sets
+    /// no facet's strength: each facet's normal strength is its Eq. (8)
+    /// sample, whose scale is the other sigma_0, `weibull.scale`. This
+    /// value fixes, with `shear_strength`, the ratio tau_0/sigma_0 that
+    /// gives a facet of normal strength `s` its shear strength
+    /// `s tau_0/sigma_0`, and the law must not snap back at it
+    /// ([`Scene::validate`]). Changing it alone changes every facet's shear
+    /// strength, not its normal strength. Table 1: 440 MPa, like
+    /// `weibull.scale`.
     pub normal_strength: f64,
-    /// Reference shear strength (MPa); facets scale it with their normal strength.
+    /// tau_0 of the law, the reference shear strength (MPa): the shear
+    /// strength of a facet whose normal strength is `normal_strength`.
+    /// Only the ratio tau_0/sigma_0 matters: a facet of Eq. (8) normal
+    /// strength `s` has shear strength `s tau_0/sigma_0`.
     pub shear_strength: f64,
     /// G1c (N/mm).
     pub normal_toughness: f64,
@@ -257,7 +268,11 @@ impl CohesiveScene {
 pub struct WeibullScene {
     /// m0.
     pub modulus: f64,
-    /// sigma_0 (MPa).
+    /// sigma_0 of Eq. (8), the Weibull characteristic strength (MPa): the
+    /// scale of every facet's normal strength (a facet of area A draws
+    /// about `scale (A/A0)^(-1/m_a)`), and the stress of the onset strain
+    /// [`Scene::onset_strain`]. Not `cohesive.normal_strength`, the law's
+    /// reference strength, which sets no facet's strength.
     pub scale: f64,
     /// A0 (mm^2).
     pub ref_area: f64,
@@ -372,10 +387,15 @@ impl Default for TimeScene {
 pub struct OutputScene {
     /// Output folder.
     pub dir: PathBuf,
-    /// Rows of `stress_strain.csv` per unit of `sigma_0/E` strain.
+    /// Rows of `stress_strain.csv` per unit of the onset strain sigma_0/E
+    /// ([`Scene::onset_strain`]). (The run, `cli/src/run.rs`, still
+    /// computes this strain and the snapshots' from
+    /// `cohesive.normal_strength` instead of `weibull.scale`: the same
+    /// strain unless a scene sets the two apart.)
     pub rows_per_onset_strain: usize,
-    /// VTU snapshots spread evenly up to the onset strain sigma_0/E, on top
-    /// of the ones at the peak, just after failure and at the end.
+    /// VTU snapshots spread evenly up to the onset strain sigma_0/E
+    /// ([`Scene::onset_strain`]), on top of the ones at the peak, just
+    /// after failure and at the end.
     pub snapshots: usize,
     /// Write VTU snapshots at all.
     pub vtu: bool,
@@ -454,6 +474,17 @@ impl Scene {
     pub fn read(path: &Path) -> Result<Self, Error> {
         let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
         Self::from_toml(&text, path)
+    }
+
+    /// The onset strain sigma_0/E with sigma_0 the Eq. (8) scale
+    /// (`weibull.scale`): the strain at which a facet of the characteristic
+    /// strength starts to soften under uniaxial stress, the unit of the
+    /// output spacing (`output.rows_per_onset_strain`, `output.snapshots`),
+    /// of the ramps of `hfdem study pareto` and of the progress bar of
+    /// `hfdem run`. The law's `cohesive.normal_strength` sets no facet's
+    /// strength and is not used here.
+    pub fn onset_strain(&self) -> f64 {
+        self.weibull.scale / self.material.youngs_modulus
     }
 
     /// The elastic material as the model sees it: the density is
@@ -560,6 +591,16 @@ mod tests {
         s.validate().unwrap();
         let text = toml::to_string(&s).unwrap();
         assert_eq!(Scene::from_toml(&text, Path::new("x.toml")).unwrap(), s);
+    }
+
+    #[test]
+    fn onset_strain_reads_weibull_scale_works() {
+        let mut s = Scene::default();
+        assert_eq!(s.onset_strain(), 440.0 / s.material.youngs_modulus);
+        s.cohesive.normal_strength = 300.0;
+        assert_eq!(s.onset_strain(), 440.0 / s.material.youngs_modulus);
+        s.weibull.scale = 400.0;
+        assert_eq!(s.onset_strain(), 400.0 / s.material.youngs_modulus);
     }
 
     #[test]

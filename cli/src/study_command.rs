@@ -127,7 +127,8 @@ pub struct ParetoArgs {
     /// No ramped copies of the v0 sweep.
     #[arg(long)]
     pub no_ramps: bool,
-    /// Ramp time as a fraction of the time to the onset strain sigma_0/E.
+    /// Ramp time as a fraction of the time to the onset strain sigma_0/E
+    /// (sigma_0 of Eq. 8, the scene's `weibull.scale`).
     #[arg(long, default_value_t = 0.1)]
     pub ramp_fraction: f64,
     /// Further time step safeties the v0 sweep is combined with.

@@ -143,9 +143,30 @@ pub struct LawParams<T> {
     pub normal_stiffness: T,
     /// K2 = K3, shear penalty stiffness (N/mm^3).
     pub shear_stiffness: T,
-    /// sigma_0 = sigma_1^0, reference normal strength (MPa).
+    /// sigma_0 = sigma_1^0, the law's reference normal strength (MPa).
+    ///
+    /// No point is integrated at it: every point carries its own normal
+    /// strength `s` (in hfdem the facet's Eq. (8) sample, whose scale is
+    /// the other sigma_0, [`crate::WeibullParams::scale`]; in the C ABI the
+    /// `strength` array). The law uses this value only
+    ///
+    /// - for the ratio tau_0/sigma_0 ([`Self::shear_to_normal_strength`])
+    ///   that gives a point of normal strength `s` its shear strength
+    ///   `s tau_0/sigma_0`, and through it for the shear bound of
+    ///   [`CohesiveLaw::strength_limit`];
+    /// - in [`CohesiveLaw::new`], which rejects a law that would snap back
+    ///   at this strength.
+    ///
+    /// A host code may use it as the strength of points that have none
+    /// (the Abaqus VUMAT shim does, for state 7 = 0). Table 1 gives it the
+    /// value of the Eq. (8) sigma_0, 440 MPa, and [`LawParams::PAPER`]
+    /// keeps them equal; nothing else ties the two.
     pub normal_strength: T,
-    /// tau_0 = tau_1^0 = tau_2^0, reference shear strength (MPa).
+    /// tau_0 = tau_1^0 = tau_2^0, the law's reference shear strength
+    /// (MPa): the shear strength of a point whose normal strength is
+    /// [`Self::normal_strength`]. Only the ratio tau_0/sigma_0 enters the
+    /// law: a point of normal strength `s` has shear strength
+    /// `s tau_0/sigma_0`.
     pub shear_strength: T,
     /// G1c, mode I fracture energy (N/mm).
     pub normal_toughness: T,
@@ -167,6 +188,16 @@ impl LawParams<f64> {
         shear_toughness: 0.04,
         exponent: 2.0,
     };
+}
+
+impl<T: Real> LawParams<T> {
+    /// tau_0/sigma_0: a point of normal strength `s` has shear strength
+    /// `s` times this ratio. The only way [`Self::normal_strength`] and
+    /// [`Self::shear_strength`] enter the integration of a point.
+    #[inline]
+    pub fn shear_to_normal_strength(&self) -> T {
+        self.shear_strength / self.normal_strength
+    }
 }
 
 impl LawParams<f64> {
@@ -265,7 +296,7 @@ impl<T: Real> CohesiveLaw<T> {
         } else {
             Criterion::Power(params.exponent)
         };
-        let ratio = params.shear_strength / params.normal_strength;
+        let ratio = params.shear_to_normal_strength();
         let margin = T::ONE + T::from_f64(MIN_SOFTENING);
         let two = T::ONE + T::ONE;
         // Why the two pure modes suffice (gamma >= 1): with x = beta^2,
@@ -712,6 +743,29 @@ mod tests {
         // Shear with the faces pressed together is still pure shear.
         let closed = Opening { normal: -1e-5, ..o };
         assert!((law.onset_opening(440.0, &closed) - ds0).abs() < 1e-18);
+    }
+
+    #[test]
+    fn reference_strengths_set_only_the_shear_ratio_works() {
+        // Halving sigma_0 and tau_0 together changes nothing a point sees.
+        let half = LawParams {
+            normal_strength: 220.0,
+            shear_strength: 220.0,
+            ..LawParams::PAPER
+        };
+        let (a, b) = (paper(), CohesiveLaw::new(half, Softening::Linear).unwrap());
+        assert_eq!(half.shear_to_normal_strength(), 1.0);
+        assert_eq!(a.pure_onsets(300.0), b.pure_onsets(300.0));
+        assert_eq!(a.strength_limit(), b.strength_limit());
+        // Halving sigma_0 alone doubles every point's shear strength.
+        let c = LawParams {
+            normal_strength: 220.0,
+            ..LawParams::PAPER
+        };
+        let c = CohesiveLaw::new(c, Softening::Linear).unwrap();
+        assert_eq!(c.params().shear_to_normal_strength(), 2.0);
+        assert_eq!(c.pure_onsets(300.0).0, a.pure_onsets(300.0).0);
+        assert_eq!(c.pure_onsets(300.0).1, 2.0 * a.pure_onsets(300.0).1);
     }
 
     #[test]

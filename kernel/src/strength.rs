@@ -61,7 +61,14 @@ impl core::error::Error for StrengthError {}
 pub struct WeibullParams<T> {
     /// Weibull modulus of the strength distribution, m0 (Table 1: 11).
     pub modulus: T,
-    /// Weibull characteristic strength sigma_0 in MPa (Table 1: 440).
+    /// sigma_0 of Eq. (8), the Weibull characteristic strength in MPa
+    /// (Table 1: 440): the scale of every facet's strength. A facet of
+    /// area `A` has the scale `sigma_0 (A/A0)^(-1/m_a)`
+    /// ([`Weibull::facet_scale`]) and its normal strength is a sample of
+    /// Eq. (8) about it. Not the law's sigma_0,
+    /// [`crate::LawParams::normal_strength`], a reference strength that
+    /// sets no facet's strength (it fixes the shear-to-normal strength
+    /// ratio); Table 1 gives both 440 MPa.
     pub scale: T,
     /// Characteristic area A0 in mm^2 (Table 1: 0.013).
     pub ref_area: T,

@@ -113,9 +113,7 @@ fn f32_matches_f64_on_the_fast_default_scene() {
     let (a, b) = (&d.summary, &s.summary);
     let rel = |x: f64, y: f64| (x - y).abs() / x.abs();
     let modulus = (a.modulus.unwrap(), b.modulus.unwrap());
-    let row_strain = scene.cohesive.normal_strength
-        / scene.material.youngs_modulus
-        / scene.output.rows_per_onset_strain as f64;
+    let row_strain = scene.onset_strain() / scene.output.rows_per_onset_strain as f64;
     let drift = (top_drift(&d, r.velocity), top_drift(&s, r.velocity));
     println!(
         "Case 1 at v0 = {} mm/s, f64 / f32: strength {:.4} / {:.4} MPa (rel {:.2e}); strain at peak {:.5e} / {:.5e}; \

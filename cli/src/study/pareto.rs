@@ -84,7 +84,8 @@ pub struct ParetoStudy {
     pub velocities: Vec<f64>,
     /// Also run each v0 with a ramp.
     pub ramps: bool,
-    /// Ramp time as a fraction of the time to reach the onset strain sigma_0/E at v0.
+    /// Ramp time as a fraction of the time to reach the onset strain
+    /// sigma_0/E ([`Scene::onset_strain`]) at v0.
     pub ramp_fraction: f64,
     /// Further safeties the v0 sweep is combined with.
     pub velocity_safeties: Vec<f64>,
@@ -304,8 +305,7 @@ impl ParetoStudy {
         s.seed = seed;
         s.loading.velocity = k.velocity;
         s.loading.ramp_time = if k.ramp {
-            let onset = s.cohesive.normal_strength / s.material.youngs_modulus;
-            self.ramp_fraction * onset * s.specimen.lz / k.velocity.abs()
+            self.ramp_fraction * s.onset_strain() * s.specimen.lz / k.velocity.abs()
         } else {
             0.0
         };
