@@ -607,6 +607,71 @@ impl Moments {
     }
 }
 
+/// The change of a mean from one group to another, with the scatter that
+/// says whether the realizations resolve it: what a report's sentence about
+/// a trend is computed from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Change {
+    /// Mean of the first group.
+    pub from: f64,
+    /// Mean of the second group.
+    pub to: f64,
+    /// Twice the standard error of `to - from`, `2 sqrt(s_a^2/n_a +
+    /// s_b^2/n_b)`; `None` if a group has fewer than two values (its
+    /// scatter is unknown).
+    pub two_se: Option<f64>,
+}
+
+impl Change {
+    /// From group `a` to group `b`.
+    pub fn between(a: &Moments, b: &Moments) -> Self {
+        let two_se = (a.n >= 2 && b.n >= 2)
+            .then(|| 2.0 * (a.std * a.std / a.n as f64 + b.std * b.std / b.n as f64).sqrt());
+        Change {
+            from: a.mean,
+            to: b.mean,
+            two_se,
+        }
+    }
+
+    /// `to - from`.
+    pub fn diff(&self) -> f64 {
+        self.to - self.from
+    }
+
+    /// `(to - from) / from`.
+    pub fn relative(&self) -> f64 {
+        self.diff() / self.from
+    }
+
+    /// True if the change exceeds twice its standard error; `None` if the
+    /// scatter is unknown.
+    pub fn resolved(&self) -> Option<bool> {
+        self.two_se.map(|e| self.diff().abs() > e)
+    }
+
+    /// How the change compares with its scatter, in words (`unit`: of the
+    /// means, e.g. "MPa").
+    pub fn resolution(&self, unit: &str) -> String {
+        match self.two_se {
+            Some(e) if self.diff().abs() > e => {
+                format!("beyond twice its standard error, {e:.1} {unit}")
+            }
+            Some(e) => format!("within twice its standard error, {e:.1} {unit}: not resolved"),
+            None => "a single realization: its scatter is unknown".into(),
+        }
+    }
+}
+
+/// A relative change as a signed percentage, with two decimals below 1 %.
+pub fn signed_percent(x: f64) -> String {
+    if (100.0 * x).abs() < 1.0 {
+        format!("{:+.2} %", 100.0 * x)
+    } else {
+        format!("{:+.1} %", 100.0 * x)
+    }
+}
+
 /// Per-group statistics of a study: the rows of `groups.csv` and the
 /// report's tables.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -875,6 +940,19 @@ mod tests {
         for i in 0..10 {
             assert_eq!(s.iter().filter(|s| s.owns(i)).count(), 1);
         }
+    }
+
+    #[test]
+    fn change_resolution_works() {
+        let a = Moments::of(&[100.0, 102.0, 98.0]);
+        let b = Moments::of(&[120.0, 122.0, 118.0]);
+        let c = Change::between(&a, &b);
+        assert_eq!((c.diff(), c.relative()), (20.0, 0.2));
+        assert_eq!(c.resolved(), Some(true));
+        assert!(c.resolution("MPa").starts_with("beyond"));
+        let near = Moments::of(&[101.0, 103.0, 99.0]);
+        assert_eq!(Change::between(&a, &near).resolved(), Some(false));
+        assert_eq!(Change::between(&Moments::of(&[1.0]), &b).resolved(), None);
     }
 
     #[test]

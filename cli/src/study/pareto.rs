@@ -373,7 +373,7 @@ impl ParetoStudy {
         let r = self.reference();
         let _ = writeln!(
             out,
-            "Reference: v0 = {} mm/s, no ramp, {} x the critical step, Case {}, {:?} integration, {}; {} seed(s) from {}, shared by all settings. Wall time is setup + loop of one single-threaded run; runs shared the cores with each other (`--jobs 1` for clean timings). Ramps last {} of the time to the onset strain.\n",
+            "Reference: v0 = {} mm/s, no ramp, {} x the critical step, Case {}, {:?} integration, {}; {} seed(s) from {}, shared by all settings. Wall time is setup + loop of one single-threaded run; unless the study ran with `--jobs 1`, runs shared the cores with each other. Ramps last {} of the time to the onset strain.\n",
             r.velocity,
             r.safety,
             r.case,
@@ -425,14 +425,20 @@ impl ParetoStudy {
                     pct(best.curve_error),
                 );
             }
-            None => out.push_str(
-                "No setting other than the reference has results within 1 % of the reference strength.\n\n",
-            ),
+            None => {
+                let _ = writeln!(
+                    out,
+                    "No setting other than the reference has results within {:.0} % of the reference strength on every seed.\n",
+                    100.0 * STRENGTH_TOLERANCE
+                );
+            }
         }
         out.push_str("## Per setting\n\n");
         out.push_str(&group_table(stats));
+        out.push_str("\n## Knobs\n\n");
+        out.push_str(&knobs_notes(&rows));
         out.push_str(
-            "\n## Knobs\n\n- f32 against f64 (`--precision-v0`): f32 elements, states and forces, f64 nodes and sums (`scene::Precision`).\n- Adaptive loading (`--fast-v0` at `--adaptive-v0`: fast while nothing is damaged, a slow-down of two wave transits to v0 once damage starts) and mass scaling (`--mass-scalings`, at the knob v0) are knobs when asked for; a setting absent from the table was not asked for. Mass scaling by f is the same scene as v0 x sqrt(f) unscaled (same steps, same curve: `tests/tests/solver_loading_knobs.rs`).\n- The mesh knob changes the flaws too (another mesh, other facets), so its error mixes discretisation and realization.\n\n## Files\n\n- `pareto.csv`, `pareto.json`: the table; `pareto.png/svg`: wall time against strength error (log-log), Pareto front marked.\n- `runs.csv`, `groups.csv`, `results.json`, `runs/<id>/result.json` (with each run's stress-strain curve).\n",
+            "\n## Files\n\n- `pareto.csv`, `pareto.json`: the table; `pareto.png/svg`: wall time against strength error (log-log), Pareto front marked.\n- `runs.csv`, `groups.csv`, `results.json`, `runs/<id>/result.json` (with each run's stress-strain curve).\n",
         );
         crate::output::write_text(dir, "report.md", &out)?;
         Ok(())
@@ -576,6 +582,86 @@ impl ParetoStudy {
             &series,
         )
     }
+}
+
+/// The notes on the knobs of the table: one per knob the table holds, and
+/// for each mass-scaled setting the check of its equivalence with the
+/// unscaled setting at v0 x sqrt(f), against that setting's row if the
+/// study has one.
+fn knobs_notes(rows: &[ParetoRow]) -> String {
+    let has = |knob: &str| rows.iter().any(|r| r.setting.knob == knob);
+    let mut out = String::new();
+    if has("precision") {
+        out.push_str("- f32 against f64 (`--precision-v0`): f32 elements, states and forces, f64 nodes and sums (`scene::Precision`).\n");
+    }
+    if has("adaptive loading") {
+        out.push_str("- Adaptive loading (`--fast-v0` at `--adaptive-v0`): fast while nothing is damaged, a slow-down of two wave transits to v0 once damage starts.\n");
+    }
+    if has("mesh") {
+        out.push_str("- The mesh knob changes the flaws too (another mesh, other facets), so its error mixes discretisation and realization.\n");
+    }
+    for r in rows.iter().filter(|r| r.setting.knob == "mass scaling") {
+        let k = &r.setting.knobs;
+        let Some(reference) = rows.first().map(|r| r.setting.knobs) else {
+            continue;
+        };
+        let f = k.mass_scaling / reference.mass_scaling;
+        let v = k.velocity * f.sqrt();
+        let twin = rows.iter().find(|o| {
+            let ok = &o.setting.knobs;
+            (ok.velocity - v).abs() <= 1e-12 * v.abs()
+                && ok.mass_scaling == reference.mass_scaling
+                && Knobs {
+                    velocity: k.velocity,
+                    mass_scaling: k.mass_scaling,
+                    ..*ok
+                } == *k
+        });
+        let _ = write!(
+            out,
+            "- Mass scaling by f = {f} (`{}`) is the unscaled scene at v0 x sqrt(f) = {v} mm/s with the same steps and curve (`tests/tests/solver_loading_knobs.rs`); ",
+            r.setting.name
+        );
+        let pct = |x: Option<f64>| x.map_or_else(|| "-".into(), |v| format!("{:.2} %", 100.0 * v));
+        match twin {
+            Some(t) => {
+                let same = r.steps == t.steps
+                    && [
+                        (r.strength_error, t.strength_error),
+                        (r.curve_error, t.curve_error),
+                    ]
+                    .iter()
+                    .all(|(a, b)| match (a, b) {
+                        (Some(a), Some(b)) => (a - b).abs() <= 1e-4,
+                        (None, None) => true,
+                        _ => false,
+                    });
+                let _ = writeln!(
+                    out,
+                    "against `{}`: {:.0} and {:.0} steps, strength errors {} and {}, curve errors {} and {}: {}.",
+                    t.setting.name,
+                    r.steps,
+                    t.steps,
+                    pct(r.strength_error),
+                    pct(t.strength_error),
+                    pct(r.curve_error),
+                    pct(t.curve_error),
+                    if same {
+                        "the same, as the equivalence says"
+                    } else {
+                        "they differ, against the equivalence"
+                    }
+                );
+            }
+            None => out.push_str("this study has no such setting to compare it with.\n"),
+        }
+    }
+    if rows.iter().any(|r| r.setting.knob != "reference") {
+        out.push_str(
+            "- A setting whose knobs repeat an earlier one's appears once, under the earlier name.\n",
+        );
+    }
+    out
 }
 
 /// Sums of the four error measures over the seeds of a setting.
@@ -736,6 +822,79 @@ mod tests {
         let mut c = a[..8].to_vec();
         c.push([8e-4, 0.0]);
         assert_eq!(curve_distance(&c, &a), Some(0.0));
+    }
+
+    fn row(name: &str, knob: &str, knobs: Knobs, steps: f64, strength_error: f64) -> ParetoRow {
+        ParetoRow {
+            setting: Setting {
+                name: name.into(),
+                knob: knob.into(),
+                knobs,
+            },
+            runs: 1,
+            wall_seconds: 1.0,
+            steps,
+            speedup: Some(1.0),
+            strength_error: Some(strength_error),
+            strength_error_max: Some(strength_error),
+            modulus_error: Some(0.0),
+            dissipated_error: Some(0.0),
+            curve_error: Some(0.0059),
+            front: false,
+        }
+    }
+
+    fn mass_rows(twin_steps: f64) -> Vec<ParetoRow> {
+        let r = Knobs {
+            velocity: 1.0,
+            ramp: false,
+            rule: StepRule::Critical,
+            safety: 0.5,
+            case: 1,
+            integration: Integration::Nodal,
+            fast_velocity: 0.0,
+            mass_scaling: 1.0,
+            precision: Precision::F64,
+        };
+        vec![
+            row("reference", "reference", r, 4_725_600.0, 0.0),
+            row("v0-100", "v0", Knobs { velocity: 100.0, ..r }, twin_steps, 0.0054),
+            row(
+                "mass-100-at-v0-10",
+                "mass scaling",
+                Knobs {
+                    velocity: 10.0,
+                    mass_scaling: 100.0,
+                    ..r
+                },
+                48_100.0,
+                0.0054,
+            ),
+        ]
+    }
+
+    #[test]
+    fn knobs_notes_check_mass_scaling_works() {
+        let same = knobs_notes(&mass_rows(48_100.0));
+        assert!(same.contains("against `v0-100`: 48100 and 48100 steps"), "{same}");
+        assert!(same.contains("the same, as the equivalence says"), "{same}");
+        assert!(!same.contains("f32 against f64"), "{same}");
+        let differ = knobs_notes(&mass_rows(47_000.0));
+        assert!(
+            differ.contains("they differ, against the equivalence"),
+            "{differ}"
+        );
+    }
+
+    #[test]
+    fn knobs_notes_without_twin_fails() {
+        let mut rows = mass_rows(48_100.0);
+        rows.remove(1);
+        let text = knobs_notes(&rows);
+        assert!(
+            text.contains("this study has no such setting to compare it with"),
+            "{text}"
+        );
     }
 
     #[test]

@@ -10,7 +10,10 @@ use std::path::Path;
 use serde::{Deserialize, Serialize};
 
 use super::figures::{Chart, Kind, Series, mean_and_spread, plot, strength_histogram};
-use super::{Ensemble, GroupStats, Record, RunSpec, group_table, report_header, tag};
+use super::mesh::TABLE2_SIZE_MM;
+use super::{
+    Change, Ensemble, GroupStats, Moments, Record, RunSpec, group_table, report_header, signed_percent, tag,
+};
 use crate::Error;
 use crate::strength_stats::{StrengthSample, histogram_csv, statistics};
 
@@ -249,7 +252,7 @@ impl WeibullStudy {
                 &s,
             )?;
         }
-        let report = self.report(specs, records, stats, &table5, &strength, &modulus);
+        let report = self.report(specs, records, stats, &table5);
         crate::output::write_text(dir, "report.md", &report)?;
         Ok(())
     }
@@ -260,8 +263,6 @@ impl WeibullStudy {
         records: &[Option<Record>],
         stats: &[GroupStats],
         table5: &[(f64, f64, f64, Option<f64>)],
-        strength: &[(f64, Vec<f64>)],
-        modulus: &[(f64, Vec<f64>)],
     ) -> String {
         let b = &self.ensemble.base;
         let mut out = report_header("Weibull study (Section 3.2, Figures 5 and 6)", specs, records);
@@ -295,45 +296,299 @@ impl WeibullStudy {
                     .unwrap_or_else(|| "-".into()),
             );
         }
-        let _ = writeln!(
-            out,
-            "\n({} samples each at A = {} mm^2; the paper's values are read from Figure 5 and agree with the CDF of Eq. (8) with exp[-...], THEORY.md.)\n",
-            self.samples, self.figure5_area
-        );
+        out.push_str(&figure5_note(self.samples, self.figure5_area, table5));
         out.push_str("## Per m0\n\n");
         out.push_str(&group_table(stats));
+        let points: Vec<PerModulus> = self
+            .moduli
+            .iter()
+            .filter_map(|&m0| {
+                let g = stats.iter().find(|g| g.group == format!("m0 = {m0}"))?;
+                Some(PerModulus {
+                    m0,
+                    strength: g.strength,
+                    modulus_gpa: g.modulus_gpa,
+                })
+            })
+            .collect();
         out.push_str("\n## Comparison with the paper\n\n");
-        for (what, data) in [("strength", strength), ("modulus", modulus)] {
-            let means: Vec<(f64, f64)> = data
-                .iter()
-                .filter(|(_, v)| !v.is_empty())
-                .map(|(m0, v)| (*m0, super::Moments::of(v).mean))
-                .collect();
-            if means.len() < 2 {
-                let _ = writeln!(out, "- {what}: fewer than two m0 have results; no trend.");
-                continue;
-            }
-            let rising = means.windows(2).filter(|w| w[1].1 > w[0].1).count();
-            let verdict = if rising == means.len() - 1 {
-                "rises with m0 at every step, as the paper reports"
-            } else if rising == 0 {
-                "falls with m0, against the paper"
-            } else {
-                "does not rise monotonically with m0 (the paper reports a rise)"
-            };
-            let list: Vec<String> = means.iter().map(|(m, v)| format!("{m}: {v:.1}")).collect();
-            let _ = writeln!(
-                out,
-                "- mean {what} {verdict}: {} ({} of {} steps rising).",
-                list.join(", "),
-                rising,
-                means.len() - 1
-            );
-        }
-        out.push_str(
-            "\nThe modulus is the fitted slope between 10 % and 50 % of the peak; it drops below E = 335 GPa through the compliance of the penalty springs (K1 h / E is 10 to 34) and through facets that start to soften before the peak, which are more numerous for small m0. With few realizations the trends can be hidden by the scatter between realizations: compare the spread in the table with the differences between m0.\n\n",
-        );
+        out.push_str(&comparison(&points));
+        out.push('\n');
+        out.push_str(&modulus_note(
+            &points,
+            table5,
+            &ModulusContext {
+                youngs_gpa: b.material.youngs_modulus / 1e3,
+                stiffness_times_size: b.cohesive.normal_stiffness
+                    * TABLE2_SIZE_MM
+                        .get(usize::from(self.case).wrapping_sub(1))
+                        .copied()
+                        .unwrap_or(f64::NAN)
+                    / b.material.youngs_modulus,
+                case: self.case,
+            },
+        ));
+        out.push('\n');
         out.push_str("## Files\n\n- `fig5_strength_histograms.png/svg` (all m0), `fig5_m0-<m0>.png/svg` (one each), `fig5_fractions.csv`, `fig5_histogram_m0-<m0>.csv`.\n- `fig6a_stress_strain.png/svg`, `fig6b_strength.png/svg`, `fig6b_modulus.png/svg`.\n- `runs.csv`, `groups.csv`, `results.json`; `runs/<id>/` with each run's outputs and VTU failure pattern (Figure 7).\n");
         out
+    }
+}
+
+/// One m0 of the study, as the report compares it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct PerModulus {
+    /// m0.
+    m0: f64,
+    /// Strength (MPa).
+    strength: Moments,
+    /// Modulus (GPa).
+    modulus_gpa: Moments,
+}
+
+/// The note under the Figure 5 table: how far the paper's fractions lie
+/// from the Eq. (8) CDF, against the paper's one decimal.
+fn figure5_note(samples: usize, area: f64, table5: &[(f64, f64, f64, Option<f64>)]) -> String {
+    let worst = table5
+        .iter()
+        .filter_map(|(_, _, cdf, paper)| Some((100.0 * (cdf - (*paper)?)).abs()))
+        .fold(None, |w: Option<f64>, d| Some(w.map_or(d, |w| w.max(d))));
+    let verdict = match worst {
+        // The paper prints one decimal: half a unit of it is 0.05 points.
+        Some(d) if d <= 0.05 + 1e-9 => format!(
+            "the paper's values, read from Figure 5, agree with the CDF of Eq. (8) with exp[-...] (THEORY.md) to their one decimal (at most {d:.2} points apart)"
+        ),
+        Some(d) => format!(
+            "the paper's values, read from Figure 5, differ from the CDF of Eq. (8) with exp[-...] (THEORY.md) by up to {d:.2} points, more than their one decimal"
+        ),
+        None => "no m0 of this study has a value in the paper".into(),
+    };
+    format!("\n({samples} samples each at A = {area} mm^2; {verdict}.)\n\n")
+}
+
+/// Per measure: the means against m0, the direction against the paper's
+/// rise, and the change from the smallest to the largest m0 against its scatter.
+fn comparison(points: &[PerModulus]) -> String {
+    let mut out = String::from(
+        "A change is resolved if it exceeds twice the standard error of the difference of two independent means (runs at different m0 share their seeds and are correlated, so this overstates the scatter).\n\n",
+    );
+    for (what, unit) in [("strength", "MPa"), ("modulus", "GPa")] {
+        let pick = |p: &PerModulus| {
+            if what == "strength" {
+                p.strength
+            } else {
+                p.modulus_gpa
+            }
+        };
+        let with: Vec<(f64, Moments)> = points
+            .iter()
+            .map(|p| (p.m0, pick(p)))
+            .filter(|(_, m)| m.n > 0)
+            .collect();
+        let [(m_first, first), .., (m_last, last)] = with.as_slice() else {
+            let _ = writeln!(out, "- {what}: fewer than two m0 have results; no trend.");
+            continue;
+        };
+        let rising = with.windows(2).filter(|w| w[1].1.mean > w[0].1.mean).count();
+        let steps = with.len() - 1;
+        let c = Change::between(first, last);
+        let verdict = match (rising == steps, rising == 0, c.resolved()) {
+            (_, _, Some(false)) => "does not change with m0 beyond its scatter (the paper reports a rise)",
+            (true, _, _) => "rises with m0 at every step, as the paper reports",
+            (_, true, _) => "falls with m0 at every step, against the paper's rise",
+            _ => "does not rise monotonically with m0 (the paper reports a rise)",
+        };
+        let list: Vec<String> = with.iter().map(|(m, v)| format!("{m}: {:.1}", v.mean)).collect();
+        let _ = writeln!(
+            out,
+            "- mean {what} {verdict}: {} ({rising} of {steps} steps rising); from m0 = {m_first} to {m_last} it changes by {:+.1} {unit}, {} ({}).",
+            list.join(", "),
+            c.diff(),
+            signed_percent(c.relative()),
+            c.resolution(unit),
+        );
+    }
+    out
+}
+
+/// The scene's values the modulus note needs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct ModulusContext {
+    /// E (GPa).
+    youngs_gpa: f64,
+    /// K1 h / E at the study's mesh size h (Table 2).
+    stiffness_times_size: f64,
+    /// The Table 2 case of the runs.
+    case: u8,
+}
+
+/// Why the modulus lies where it does, each cause named only when the
+/// measured moduli satisfy its premise.
+fn modulus_note(
+    points: &[PerModulus],
+    table5: &[(f64, f64, f64, Option<f64>)],
+    ctx: &ModulusContext,
+) -> String {
+    let with: Vec<&PerModulus> = points.iter().filter(|p| p.modulus_gpa.n > 0).collect();
+    let mut out = String::from("The modulus is the fitted slope between 10 % and 50 % of the peak.");
+    let (Some(first), Some(last)) = (with.first(), with.last()) else {
+        out.push_str(" No run has one.\n");
+        return out;
+    };
+    let lo = with
+        .iter()
+        .map(|p| p.modulus_gpa.mean)
+        .fold(f64::INFINITY, f64::min);
+    let hi = with
+        .iter()
+        .map(|p| p.modulus_gpa.mean)
+        .fold(f64::NEG_INFINITY, f64::max);
+    let range = |a: String, b: String| if a == b { a } else { format!("{a} to {b}") };
+    let means = range(format!("{lo:.1}"), format!("{hi:.1}"));
+    if hi < ctx.youngs_gpa {
+        let _ = write!(
+            out,
+            " Its means, {means} GPa, lie {} % below E = {} GPa: the penalty springs add their compliance in series with the tets (K1 h / E = {:.1} at the Case {} mesh size).",
+            range(
+                format!("{:.1}", 100.0 * (1.0 - hi / ctx.youngs_gpa)),
+                format!("{:.1}", 100.0 * (1.0 - lo / ctx.youngs_gpa))
+            ),
+            ctx.youngs_gpa,
+            ctx.stiffness_times_size,
+            ctx.case,
+        );
+    } else {
+        let _ = write!(
+            out,
+            " Its means, {means} GPa, do not all lie below E = {} GPa, so the penalty springs' compliance does not show.",
+            ctx.youngs_gpa
+        );
+    }
+    if with.len() < 2 {
+        out.push('\n');
+        return out;
+    }
+    let weak = |m0: f64| table5.iter().find(|t| t.0 == m0).map(|t| 100.0 * t.1);
+    let fractions = match (weak(first.m0), weak(last.m0)) {
+        (Some(a), Some(b)) => format!(
+            " ({a:.1} % of the facets below 350 MPa at m0 = {}, {b:.1} % at m0 = {}, Figure 5)",
+            first.m0, last.m0
+        ),
+        _ => String::new(),
+    };
+    let c = Change::between(&first.modulus_gpa, &last.modulus_gpa);
+    let _ = write!(
+        out,
+        " From m0 = {} to {} the modulus changes by {:+.2} GPa ({}).",
+        first.m0,
+        last.m0,
+        c.diff(),
+        c.resolution("GPa")
+    );
+    if c.resolved() == Some(false) {
+        let _ = write!(
+            out,
+            " Weak facets are more numerous for small m0{fractions}, but those that soften before the peak do not lower the fitted slope measurably."
+        );
+    } else if c.diff() > 0.0 {
+        let _ = write!(
+            out,
+            " A larger modulus at larger m0 is what facets softening before the peak give, as they are more numerous for small m0{fractions}."
+        );
+    } else {
+        let _ = write!(
+            out,
+            " A smaller modulus at larger m0 is not what facets softening before the peak give (they are more numerous for small m0{fractions}); it is not explained here."
+        );
+    }
+    out.push('\n');
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn points(strength: [[f64; 3]; 2], modulus: [[f64; 3]; 2]) -> Vec<PerModulus> {
+        [9.0, 13.0]
+            .iter()
+            .enumerate()
+            .map(|(k, &m0)| PerModulus {
+                m0,
+                strength: Moments::of(&strength[k]),
+                modulus_gpa: Moments::of(&modulus[k]),
+            })
+            .collect()
+    }
+
+    const TABLE5: [(f64, f64, f64, Option<f64>); 2] = [
+        (9.0, 0.1222, 0.1220, Some(0.122)),
+        (13.0, 0.0512, 0.0512, Some(0.051)),
+    ];
+
+    const CTX: ModulusContext = ModulusContext {
+        youngs_gpa: 335.0,
+        stiffness_times_size: 20.6,
+        case: 2,
+    };
+
+    #[test]
+    fn comparison_and_modulus_note_follow_the_numbers_works() {
+        // The stored study: the strength rises, the modulus stays.
+        let flat = points(
+            [[327.1, 341.9, 362.3], [355.1, 376.4, 388.0]],
+            [[306.2, 306.5, 306.8], [306.5, 306.7, 306.9]],
+        );
+        let cmp = comparison(&flat);
+        assert!(cmp.contains("mean strength rises with m0 at every step"), "{cmp}");
+        assert!(
+            cmp.contains("mean modulus does not change with m0 beyond its scatter"),
+            "{cmp}"
+        );
+        let note = modulus_note(&flat, &TABLE5, &CTX);
+        assert!(note.contains("below E = 335 GPa"), "{note}");
+        assert!(
+            note.contains("do not lower the fitted slope measurably"),
+            "{note}"
+        );
+        assert!(
+            note.contains("12.2 % of the facets below 350 MPa at m0 = 9"),
+            "{note}"
+        );
+        // A resolved rise of the modulus: the softening facets are named as its cause.
+        let rising = points(
+            [[327.1, 341.9, 362.3], [355.1, 376.4, 388.0]],
+            [[300.0, 300.2, 300.4], [306.5, 306.7, 306.9]],
+        );
+        let note2 = modulus_note(&rising, &TABLE5, &CTX);
+        assert_ne!(note, note2);
+        assert!(
+            note2.contains("is what facets softening before the peak give"),
+            "{note2}"
+        );
+    }
+
+    #[test]
+    fn comparison_falling_strength_fails() {
+        let falling = points(
+            [[375.1, 376.4, 378.0], [327.1, 330.9, 332.3]],
+            [[306.5, 306.7, 306.9], [300.0, 300.2, 300.4]],
+        );
+        let cmp = comparison(&falling);
+        assert!(
+            cmp.contains("mean strength falls with m0 at every step, against the paper's rise"),
+            "{cmp}"
+        );
+        let note = modulus_note(&falling, &TABLE5, &CTX);
+        assert!(
+            note.contains("is not what facets softening before the peak give"),
+            "{note}"
+        );
+    }
+
+    #[test]
+    fn figure5_note_works() {
+        assert!(figure5_note(10, 0.01268, &TABLE5).contains("agree with the CDF"));
+        let off = [(9.0, 0.13, 0.13, Some(0.122))];
+        assert!(figure5_note(10, 0.01268, &off).contains("differ from the CDF"));
     }
 }
