@@ -256,7 +256,7 @@ impl MeshStudy {
         out.push_str(&explanation(
             &points,
             &Context {
-                modulus: b.weibull.modulus,
+                weibull_modulus: b.weibull.modulus,
                 ref_area: b.weibull.ref_area,
                 stiffness_over_youngs: b.cohesive.normal_stiffness / b.material.youngs_modulus,
             },
@@ -306,8 +306,8 @@ impl SeriesPoints {
 /// The scene's values the explanation needs.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Context {
-    /// m0.
-    modulus: f64,
+    /// m0, the Weibull modulus (not the elastic modulus).
+    weibull_modulus: f64,
     /// A0 (mm^2).
     ref_area: f64,
     /// K1 / E (1/mm).
@@ -351,7 +351,7 @@ fn comparison(series: &[SeriesPoints]) -> String {
         let c = Change::between(&first.strength, &last.strength);
         let _ = writeln!(
             out,
-            "- {} (m_a = {}): the mean strength {}, from {:.1} MPa (case {}) to {:.1} MPa (case {}), {} ({}); spread across meshes (max - min) / mean = {:.1} %, {} the paper's claimed {:.0} %.",
+            "- {} (m_a = {}): the mean tensile strength {}, from {:.1} MPa (case {}) to {:.1} MPa (case {}), {} ({}); spread across meshes (max - min) / mean = {:.1} %, {} the paper's claimed {:.0} %.",
             s.name,
             s.area_modulus,
             trend(&means),
@@ -407,7 +407,7 @@ fn explanation(series: &[SeriesPoints], ctx: &Context) -> String {
         let measured = c.relative();
         let _ = write!(
             out,
-            "- {} (m_a = {}, so a larger facet is {}): from case {} to case {} the mean facet area goes from {:.5} to {:.5} mm^2 and the factor from {:.3} to {:.3}, {}. The mean strength changes by {} ({}).",
+            "- {} (m_a = {}, so a larger facet is {}): from case {} to case {} the mean facet area goes from {:.5} to {:.5} mm^2 and the factor from {:.3} to {:.3}, {}. The mean tensile strength changes by {} ({}).",
             s.name,
             s.area_modulus,
             if s.area_modulus < 0.0 {
@@ -471,11 +471,11 @@ fn explanation(series: &[SeriesPoints], ctx: &Context) -> String {
         out.push('\n');
     }
     between_series(&mut out, series, ctx);
-    for s in series.iter().filter(|s| s.area_modulus == ctx.modulus) {
+    for s in series.iter().filter(|s| s.area_modulus == ctx.weibull_modulus) {
         let _ = write!(
             out,
             "- Weakest-link scaling ({}: m_a = m0 = {}): the survival probability of an area is the product of its facets' and depends only on the total area, so the strength distribution of a given area does not depend on how it is cut into facets, nor does its weakest facet.",
-            s.name, ctx.modulus
+            s.name, ctx.weibull_modulus
         );
         if let Some((first, last)) = s.ends() {
             let c = Change::between(&first.strength, &last.strength);
@@ -615,7 +615,7 @@ fn moduli(out: &mut String, series: &[SeriesPoints], ctx: &Context) {
     if falls {
         let _ = writeln!(
             out,
-            "- The modulus falls with refinement in every series ({}): a mesh effect apart from the strengths, the compliance of the penalty springs, with more interfaces per unit length in a finer mesh (K1 h / E from {:.1} at case {c1} to {:.1} at case {c2}).",
+            "- The elastic modulus falls with refinement in every series ({}): a mesh effect apart from the strengths, the compliance of the penalty springs, with more interfaces per unit length in a finer mesh (K1 h / E from {:.1} at case {c1} to {:.1} at case {c2}).",
             parts.join("; "),
             kh(c1),
             kh(c2)
@@ -623,7 +623,7 @@ fn moduli(out: &mut String, series: &[SeriesPoints], ctx: &Context) {
     } else {
         let _ = writeln!(
             out,
-            "- The modulus does not fall with refinement in every series ({}), so the compliance of the penalty springs, which grows as the mesh is refined, is not what the table shows.",
+            "- The elastic modulus does not fall with refinement in every series ({}), so the compliance of the penalty springs, which grows as the mesh is refined, is not what the table shows.",
             parts.join("; ")
         );
     }
@@ -653,7 +653,7 @@ mod tests {
     }
 
     const CTX: Context = Context {
-        modulus: 11.0,
+        weibull_modulus: 11.0,
         ref_area: 0.013,
         stiffness_over_youngs: 4.6e7 / 335e3,
     };
@@ -689,8 +689,14 @@ mod tests {
     fn explanation_follows_the_measured_trends_works() {
         let text = explanation(&measured(), &CTX);
         // The paper series falls by 16.9 %, the weakest-link series rises by 19.3 %.
-        assert!(text.contains("The mean strength changes by -16.9 %"), "{text}");
-        assert!(text.contains("The mean strength changes by +19.3 %"), "{text}");
+        assert!(
+            text.contains("The mean tensile strength changes by -16.9 %"),
+            "{text}"
+        );
+        assert!(
+            text.contains("The mean tensile strength changes by +19.3 %"),
+            "{text}"
+        );
         assert_eq!(
             text.matches("It moves the way the facet strengths do").count(),
             2,
@@ -702,17 +708,17 @@ mod tests {
             "{text}"
         );
         assert!(
-            text.contains("The modulus falls with refinement in every series"),
+            text.contains("The elastic modulus falls with refinement in every series"),
             "{text}"
         );
         assert!(text.contains("is not mesh-independent"), "{text}");
         let cmp = comparison(&measured());
         assert!(
-            cmp.contains("paper (m_a = -11): the mean strength falls at every refinement"),
+            cmp.contains("paper (m_a = -11): the mean tensile strength falls at every refinement"),
             "{cmp}"
         );
         assert!(
-            cmp.contains("weakest-link (m_a = 11): the mean strength rises at every refinement"),
+            cmp.contains("weakest-link (m_a = 11): the mean tensile strength rises at every refinement"),
             "{cmp}"
         );
     }
@@ -751,7 +757,7 @@ mod tests {
         );
         let cmp = comparison(&reversed);
         assert!(
-            cmp.contains("paper (m_a = -11): the mean strength rises at every refinement"),
+            cmp.contains("paper (m_a = -11): the mean tensile strength rises at every refinement"),
             "{cmp}"
         );
     }
@@ -772,7 +778,7 @@ mod tests {
         }
         let text = explanation(&[stiff], &CTX);
         assert!(
-            text.contains("The modulus does not fall with refinement"),
+            text.contains("The elastic modulus does not fall with refinement"),
             "{text}"
         );
     }

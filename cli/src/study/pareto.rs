@@ -664,7 +664,8 @@ fn knobs_notes(rows: &[ParetoRow]) -> String {
     out
 }
 
-/// Sums of the four error measures over the seeds of a setting.
+/// The four error measures of each seed of a setting (against the
+/// reference run with the same seed).
 #[derive(Debug, Default)]
 struct Errors {
     values: [Vec<f64>; 4],

@@ -299,12 +299,12 @@ impl WeibullStudy {
         out.push_str(&figure5_note(self.samples, self.figure5_area, table5));
         out.push_str("## Per m0\n\n");
         out.push_str(&group_table(stats));
-        let points: Vec<PerModulus> = self
+        let points: Vec<PerWeibullModulus> = self
             .moduli
             .iter()
             .filter_map(|&m0| {
                 let g = stats.iter().find(|g| g.group == format!("m0 = {m0}"))?;
-                Some(PerModulus {
+                Some(PerWeibullModulus {
                     m0,
                     strength: g.strength,
                     modulus_gpa: g.modulus_gpa,
@@ -314,10 +314,10 @@ impl WeibullStudy {
         out.push_str("\n## Comparison with the paper\n\n");
         out.push_str(&comparison(&points));
         out.push('\n');
-        out.push_str(&modulus_note(
+        out.push_str(&elastic_modulus_note(
             &points,
             table5,
-            &ModulusContext {
+            &ElasticContext {
                 youngs_gpa: b.material.youngs_modulus / 1e3,
                 stiffness_times_size: b.cohesive.normal_stiffness
                     * TABLE2_SIZE_MM
@@ -336,7 +336,7 @@ impl WeibullStudy {
 
 /// One m0 of the study, as the report compares it.
 #[derive(Debug, Clone, Copy, PartialEq)]
-struct PerModulus {
+struct PerWeibullModulus {
     /// m0.
     m0: f64,
     /// Strength (MPa).
@@ -367,18 +367,16 @@ fn figure5_note(samples: usize, area: f64, table5: &[(f64, f64, f64, Option<f64>
 
 /// Per measure: the means against m0, the direction against the paper's
 /// rise, and the change from the smallest to the largest m0 against its scatter.
-fn comparison(points: &[PerModulus]) -> String {
+fn comparison(points: &[PerWeibullModulus]) -> String {
     let mut out = String::from(
         "A change is resolved if it exceeds twice the standard error of the difference of two independent means (runs at different m0 share their seeds and are correlated, so this overstates the scatter).\n\n",
     );
-    for (what, unit) in [("strength", "MPa"), ("modulus", "GPa")] {
-        let pick = |p: &PerModulus| {
-            if what == "strength" {
-                p.strength
-            } else {
-                p.modulus_gpa
-            }
-        };
+    type Pick = fn(&PerWeibullModulus) -> Moments;
+    let measures: [(&str, &str, Pick); 2] = [
+        ("tensile strength", "MPa", |p| p.strength),
+        ("elastic modulus", "GPa", |p| p.modulus_gpa),
+    ];
+    for (what, unit, pick) in measures {
         let with: Vec<(f64, Moments)> = points
             .iter()
             .map(|p| (p.m0, pick(p)))
@@ -410,9 +408,9 @@ fn comparison(points: &[PerModulus]) -> String {
     out
 }
 
-/// The scene's values the modulus note needs.
+/// The scene's values the elastic modulus note needs.
 #[derive(Debug, Clone, Copy, PartialEq)]
-struct ModulusContext {
+struct ElasticContext {
     /// E (GPa).
     youngs_gpa: f64,
     /// K1 h / E at the study's mesh size h (Table 2).
@@ -421,15 +419,15 @@ struct ModulusContext {
     case: u8,
 }
 
-/// Why the modulus lies where it does, each cause named only when the
-/// measured moduli satisfy its premise.
-fn modulus_note(
-    points: &[PerModulus],
+/// Why the elastic modulus lies where it does, each cause named only when
+/// the measured moduli satisfy its premise.
+fn elastic_modulus_note(
+    points: &[PerWeibullModulus],
     table5: &[(f64, f64, f64, Option<f64>)],
-    ctx: &ModulusContext,
+    ctx: &ElasticContext,
 ) -> String {
-    let with: Vec<&PerModulus> = points.iter().filter(|p| p.modulus_gpa.n > 0).collect();
-    let mut out = String::from("The modulus is the fitted slope between 10 % and 50 % of the peak.");
+    let with: Vec<&PerWeibullModulus> = points.iter().filter(|p| p.modulus_gpa.n > 0).collect();
+    let mut out = String::from("The elastic modulus is the fitted slope between 10 % and 50 % of the peak.");
     let (Some(first), Some(last)) = (with.first(), with.last()) else {
         out.push_str(" No run has one.\n");
         return out;
@@ -478,7 +476,7 @@ fn modulus_note(
     let c = Change::between(&first.modulus_gpa, &last.modulus_gpa);
     let _ = write!(
         out,
-        " From m0 = {} to {} the modulus changes by {:+.2} GPa ({}).",
+        " From m0 = {} to {} the elastic modulus changes by {:+.2} GPa ({}).",
         first.m0,
         last.m0,
         c.diff(),
@@ -508,11 +506,11 @@ fn modulus_note(
 mod tests {
     use super::*;
 
-    fn points(strength: [[f64; 3]; 2], modulus: [[f64; 3]; 2]) -> Vec<PerModulus> {
+    fn points(strength: [[f64; 3]; 2], modulus: [[f64; 3]; 2]) -> Vec<PerWeibullModulus> {
         [9.0, 13.0]
             .iter()
             .enumerate()
-            .map(|(k, &m0)| PerModulus {
+            .map(|(k, &m0)| PerWeibullModulus {
                 m0,
                 strength: Moments::of(&strength[k]),
                 modulus_gpa: Moments::of(&modulus[k]),
@@ -525,7 +523,7 @@ mod tests {
         (13.0, 0.0512, 0.0512, Some(0.051)),
     ];
 
-    const CTX: ModulusContext = ModulusContext {
+    const CTX: ElasticContext = ElasticContext {
         youngs_gpa: 335.0,
         stiffness_times_size: 20.6,
         case: 2,
@@ -539,12 +537,15 @@ mod tests {
             [[306.2, 306.5, 306.8], [306.5, 306.7, 306.9]],
         );
         let cmp = comparison(&flat);
-        assert!(cmp.contains("mean strength rises with m0 at every step"), "{cmp}");
         assert!(
-            cmp.contains("mean modulus does not change with m0 beyond its scatter"),
+            cmp.contains("mean tensile strength rises with m0 at every step"),
             "{cmp}"
         );
-        let note = modulus_note(&flat, &TABLE5, &CTX);
+        assert!(
+            cmp.contains("mean elastic modulus does not change with m0 beyond its scatter"),
+            "{cmp}"
+        );
+        let note = elastic_modulus_note(&flat, &TABLE5, &CTX);
         assert!(note.contains("below E = 335 GPa"), "{note}");
         assert!(
             note.contains("do not lower the fitted slope measurably"),
@@ -559,7 +560,7 @@ mod tests {
             [[327.1, 341.9, 362.3], [355.1, 376.4, 388.0]],
             [[300.0, 300.2, 300.4], [306.5, 306.7, 306.9]],
         );
-        let note2 = modulus_note(&rising, &TABLE5, &CTX);
+        let note2 = elastic_modulus_note(&rising, &TABLE5, &CTX);
         assert_ne!(note, note2);
         assert!(
             note2.contains("is what facets softening before the peak give"),
@@ -575,10 +576,10 @@ mod tests {
         );
         let cmp = comparison(&falling);
         assert!(
-            cmp.contains("mean strength falls with m0 at every step, against the paper's rise"),
+            cmp.contains("mean tensile strength falls with m0 at every step, against the paper's rise"),
             "{cmp}"
         );
-        let note = modulus_note(&falling, &TABLE5, &CTX);
+        let note = elastic_modulus_note(&falling, &TABLE5, &CTX);
         assert!(
             note.contains("is not what facets softening before the peak give"),
             "{note}"
