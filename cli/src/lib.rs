@@ -22,6 +22,7 @@ pub mod run_command;
 pub mod scene;
 pub mod solver;
 pub mod strength;
+pub mod strength_stats;
 pub mod strengths_command;
 pub mod study;
 pub mod study_command;
