@@ -123,7 +123,7 @@ pub fn summary_text(s: &Summary) -> String {
         s.ns_per_tet_step,
         s.threads,
         s.precision.name(),
-        s.strength,
+        s.peak_stress,
         s.strain_at_peak,
         s.modulus
             .map(|e| format!("{:.1} GPa", e / 1e3))

@@ -227,7 +227,7 @@ impl Measures {
             tets: s.tets,
             cohesive: s.cohesive,
             mean_facet_area: s.mean_facet_area,
-            strength: s.strength,
+            strength: s.peak_stress,
             strain_at_peak: s.strain_at_peak,
             modulus: s.modulus,
             fragments: s.fragments,

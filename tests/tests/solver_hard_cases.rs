@@ -70,10 +70,10 @@ fn run_checked(name: &str, scene: &Scene) -> RunResult {
         s.steps,
         s.stop,
         t.elapsed().as_secs_f64(),
-        s.strength,
+        s.peak_stress,
         s.modulus,
-        s.strength_range[0],
-        s.strength_range[1],
+        s.facet_strength_range[0],
+        s.facet_strength_range[1],
         s.strength_limit,
         s.capped_strengths,
         s.damaged,
@@ -133,7 +133,7 @@ fn sliver_tets_shrink_the_step() {
     );
     assert!(ratio < 0.2, "the step did not follow the slivers: {ratio}");
     assert!(r.summary.failed > 0);
-    assert!(r.summary.strength <= r.summary.strength_range[1] + dynamic_stress(&scene));
+    assert!(r.summary.peak_stress <= r.summary.facet_strength_range[1] + dynamic_stress(&scene));
 }
 
 #[test]
@@ -159,8 +159,8 @@ fn m0_2_caps_strong_facets() {
     );
     assert!(over > 0, "the case does not exercise the cap");
     assert_eq!(s.capped_strengths, over);
-    assert!(s.strength_range[1] > s.strength_limit);
-    assert!(s.strength_range[0] < 0.1 * scene.weibull.scale);
+    assert!(s.facet_strength_range[1] > s.strength_limit);
+    assert!(s.facet_strength_range[0] < 0.1 * scene.weibull.scale);
     assert!(s.failed > 0);
 }
 
@@ -183,7 +183,7 @@ fn k1_times_100_shrinks_the_step_and_stays_stable() {
         "step shrank {shrink} x"
     );
     assert!(r.summary.failed > 0);
-    assert!(r.summary.strength <= r.summary.strength_range[1] + dynamic_stress(&scene));
+    assert!(r.summary.peak_stress <= r.summary.facet_strength_range[1] + dynamic_stress(&scene));
 }
 
 #[test]
@@ -274,8 +274,8 @@ fn single_tet_pair_at(safety: f64) {
     // Quasi-static: the peak force is the facet strength times its area,
     // and the dissipated energy G1c times that area.
     let facet_area = 0.25 * 3f64.sqrt();
-    let peak_force = s.strength * s.size[0] * s.size[1];
-    let expected = s.strength_range[0] * facet_area;
+    let peak_force = s.peak_stress * s.size[0] * s.size[1];
+    let expected = s.facet_strength_range[0] * facet_area;
     let g1c_area = scene.cohesive.normal_toughness * facet_area;
     println!(
         "tet pair: peak force {peak_force:.4} N vs strength x area {expected:.4} N; dissipated {:.5e} vs G1c A {g1c_area:.5e} N mm",
@@ -322,11 +322,11 @@ fn start_impulse_is_not_the_strength() {
     scene.cohesive.shear_stiffness *= 100.0;
     let r = run_checked("K1 x 100, no ramp", &scene);
     let s = &r.summary;
-    let bound = s.strength_range[1] + dynamic_stress(&scene);
+    let bound = s.facet_strength_range[1] + dynamic_stress(&scene);
     println!(
         "first row stress {:.1} MPa, strength {:.1} MPa, bound {bound:.1} MPa",
-        r.rows[0].stress, s.strength
+        r.rows[0].stress, s.peak_stress
     );
-    assert!(s.strength <= bound, "strength {} above {bound}", s.strength);
+    assert!(s.peak_stress <= bound, "strength {} above {bound}", s.peak_stress);
     assert!(s.fragments >= 2, "stopped with {} fragments", s.fragments);
 }

@@ -51,12 +51,12 @@ fn adaptive_loading_slows_down_at_first_damage() {
         fast.summary.steps,
         plain.summary.steps
     );
-    let rel = (fast.summary.strength - plain.summary.strength).abs() / plain.summary.strength;
+    let rel = (fast.summary.peak_stress - plain.summary.peak_stress).abs() / plain.summary.peak_stress;
     assert!(
         rel < 5e-3,
         "{} MPa against {}",
-        fast.summary.strength,
-        plain.summary.strength
+        fast.summary.peak_stress,
+        plain.summary.peak_stress
     );
     // Strain rate v0 / Lz once the slow-down (two transits, well under
     // 1e-6 s here) is over.
@@ -97,7 +97,7 @@ fn mass_scaling_is_loading_faster() {
     for (x, y) in a.rows.iter().zip(&b.rows) {
         assert!((x.strain - y.strain).abs() <= 1e-12 * y.strain.abs().max(1e-9));
         assert!(
-            (x.stress - y.stress).abs() <= 1e-9 * b.summary.strength,
+            (x.stress - y.stress).abs() <= 1e-9 * b.summary.peak_stress,
             "{} against {} at step {}",
             x.stress,
             y.stress,

@@ -123,9 +123,9 @@ fn f32_matches_f64_on_the_fast_default_scene() {
          failed {} / {}, damaged {} / {}; dissipated {:.5e} / {:.5e} N mm (rel {:.2e}); top drift {:.2e} / {:.2e}; \
          steps {} / {}; {:.0} / {:.0} bytes per tet; wall {td:.2} / {ts:.2} s",
         r.velocity,
-        a.strength,
-        b.strength,
-        rel(a.strength, b.strength),
+        a.peak_stress,
+        b.peak_stress,
+        rel(a.peak_stress, b.peak_stress),
         a.strain_at_peak,
         b.strain_at_peak,
         modulus.0,
@@ -150,7 +150,7 @@ fn f32_matches_f64_on_the_fast_default_scene() {
     );
     assert_eq!((a.precision, b.precision), (Precision::F64, Precision::F32));
     assert!(b.failed > 0, "no failure: the f32 slow path was not exercised");
-    assert!(rel(a.strength, b.strength) <= r.strength_rel, "strength");
+    assert!(rel(a.peak_stress, b.peak_stress) <= r.strength_rel, "strength");
     assert!(
         (a.strain_at_peak - b.strain_at_peak).abs() <= row_strain * (1.0 + 1e-9),
         "strain at peak"

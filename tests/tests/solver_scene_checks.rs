@@ -67,11 +67,11 @@ fn fast_default_scene_balance_strength_and_crack() {
         s.time_step.paper_eq9,
         s.stop,
         t.elapsed().as_secs_f64(),
-        s.strength,
+        s.peak_stress,
         s.strain_at_peak,
         s.modulus,
-        s.strength_range[0],
-        s.strength_range[1],
+        s.facet_strength_range[0],
+        s.facet_strength_range[1],
         s.max_balance_error,
         s.damaged,
         s.failed,
@@ -97,10 +97,10 @@ fn fast_default_scene_balance_strength_and_crack() {
     assert_eq!(s.stop, StopReason::PostPeakDrop);
     let sigma0 = scene.weibull.scale;
     assert!(
-        s.strength >= s.strength_range[0] && s.strength <= sigma0,
+        s.peak_stress >= s.facet_strength_range[0] && s.peak_stress <= sigma0,
         "strength {} outside [{}, {sigma0}]",
-        s.strength,
-        s.strength_range[0]
+        s.peak_stress,
+        s.facet_strength_range[0]
     );
     assert!(s.fragments >= 2);
     assert!(

@@ -63,7 +63,7 @@ fn one_and_two_threads_agree(precision: Precision) {
         s.cohesive,
         s.steps,
         one.rows.len(),
-        s.strength,
+        s.peak_stress,
         s.damaged,
         s.failed,
         s.fragments
@@ -81,7 +81,7 @@ fn one_and_two_threads_agree(precision: Precision) {
         let line = a.lines().zip(b.lines()).position(|(x, y)| x != y);
         panic!("CSV differs from line {line:?}");
     }
-    assert_eq!(s.strength.to_bits(), two.summary.strength.to_bits());
+    assert_eq!(s.peak_stress.to_bits(), two.summary.peak_stress.to_bits());
     assert_eq!(s.steps, two.summary.steps);
     assert_eq!(
         (s.damaged, s.failed, s.fragments),

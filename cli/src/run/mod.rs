@@ -1,0 +1,174 @@
+//! A direct tension run (the paper's Section 3.1), from scene to results:
+//! scene -> mesh -> insertion -> strengths -> explicit loop -> outputs.
+//!
+//! The loop ([`explicit_loop`]) steps the model, monitors it, feeds each
+//! step to its observers and stops; the outputs are observers: the
+//! stress-strain record ([`record`]), the VTU snapshots ([`snapshots`]),
+//! the crack and fragment statistics ([`fracture`]) and the progress
+//! report ([`progress`]). What the run reports is in [`summary`].
+
+mod damage;
+mod explicit_loop;
+mod fracture;
+mod loading;
+mod monitor;
+mod observer;
+mod progress;
+mod record;
+mod setup;
+mod snapshots;
+mod state;
+mod stepper;
+mod stop;
+mod summary;
+
+use hfdem_kernel::Real;
+
+pub use self::loading::{DAMAGE_CHECK, SlowDown};
+pub use self::progress::{Progress, Quiet};
+pub use self::setup::{TimeStep, build_model, drive, scene_mesh, time_step};
+pub use self::stop::StopReason;
+pub use self::summary::{Crack, Summary};
+
+use self::damage::count_damage;
+use self::explicit_loop::explicit_loop;
+use self::fracture::FractureStats;
+use self::loading::Loading;
+use self::observer::Observer;
+use self::progress::Reporter;
+use self::record::StressStrain;
+use self::setup::Setup;
+use self::snapshots::Snapshots;
+use self::stepper::Stepper;
+use self::stop::StopCriteria;
+use self::summary::write_outputs;
+use crate::Error;
+use crate::explicit::Model;
+use crate::insertion::insert;
+use crate::output::{self, Row};
+use crate::scene::{Precision, Scene};
+
+/// What a finished run hands back.
+#[derive(Debug, Clone)]
+pub struct RunResult {
+    /// The stress-strain record.
+    pub rows: Vec<Row>,
+    /// The summary.
+    pub summary: Summary,
+}
+
+/// Runs a scene to the end, writing its outputs to `scene.output.dir`
+/// (unless `write` is false). The model is built and its time step
+/// chosen in f64, then the loop runs in `scene.precision`.
+pub fn run(scene: &Scene, progress: &mut dyn Progress, write: bool) -> Result<RunResult, Error> {
+    scene.validate()?;
+    let started = std::time::Instant::now();
+    let mesh = scene_mesh(scene)?;
+    let cmesh = insert(&mesh, &scene.cohesive.region)?;
+    let (model, facet_strength_range, capped) = build_model(scene, &cmesh)?;
+    let setup = Setup {
+        started,
+        time_step: time_step(scene, &model),
+        cmesh,
+        facet_strength_range,
+        capped,
+    };
+    match scene.precision {
+        Precision::F64 => simulate(scene, model, setup, progress, write),
+        Precision::F32 => simulate(scene, model.cast::<f32>()?, setup, progress, write),
+    }
+}
+
+/// The explicit loop of [`run`] on a model in scalar type `T`, with its
+/// observers, and the outputs.
+fn simulate<T: Real>(
+    scene: &Scene,
+    mut model: Model<T>,
+    setup: Setup,
+    progress: &mut dyn Progress,
+    write: bool,
+) -> Result<RunResult, Error> {
+    let Setup {
+        started,
+        cmesh,
+        facet_strength_range,
+        capped,
+        time_step: ts,
+    } = setup;
+    let [lx, ly, lz] = model.size;
+    let area = lx * ly;
+    let setup_seconds = started.elapsed().as_secs_f64();
+    let out = &scene.output;
+    let onset_strain = scene.cohesive.normal_strength / scene.material.youngs_modulus;
+
+    let mut record = StressStrain::new(area, out.energy_every);
+    let mut snapshots =
+        (write && out.vtu).then(|| Snapshots::new(&out.dir, &cmesh, area, onset_strain, out.snapshots));
+    let mut fracture = FractureStats::new(&cmesh, area);
+    let mut reporter = Reporter(progress);
+    let criteria = StopCriteria::new(&scene.loading, &cmesh, area);
+    let loading = Loading::new(drive(scene, &model), lz);
+    let sample_strain = onset_strain / out.rows_per_onset_strain as f64;
+    let mut stepper = Stepper::start(&mut model, loading, ts.dt, sample_strain);
+    let stop = {
+        let mut observers: Vec<&mut dyn Observer<T>> = vec![&mut record];
+        if let Some(s) = snapshots.as_mut() {
+            observers.push(s);
+        }
+        observers.push(&mut reporter);
+        observers.push(&mut fracture);
+        explicit_loop(&mut model, &mut stepper, &criteria, &mut observers)?
+    };
+
+    let rows = record.into_rows();
+    let snapshots = snapshots.map(Snapshots::into_list).unwrap_or_default();
+    let fracture = fracture.into_fracture();
+    let end = stepper.state();
+    let loop_seconds = stepper.seconds();
+    let (damaged, failed) = count_damage(&model);
+    let summary = Summary {
+        crack: fracture.crack,
+        tets: model.tets.len(),
+        nodes: model.x0.len(),
+        cohesive: model.cohesive.len(),
+        mean_facet_area: if cmesh.cohesive.is_empty() {
+            0.0
+        } else {
+            cmesh.cohesive.iter().map(|c| c.area).sum::<f64>() / cmesh.cohesive.len() as f64
+        },
+        size: model.size,
+        time_step: ts,
+        steps: end.step,
+        time: end.time,
+        stop,
+        slow_down: stepper.slow_down(),
+        peak_stress: end.peak.stress,
+        strain_at_peak: end.peak.strain,
+        modulus: output::fit_modulus(&rows, end.peak.sample, 0.1, 0.5),
+        modulus_fit: "least-squares slope of stress against strain, rows before the peak with stress in [10 %, 50 %] of the peak",
+        damaged,
+        failed,
+        failed_within_30deg_of_z: fracture.failed_within_30deg_of_z,
+        fragments: fracture.fragments,
+        fragment_volume_total: fracture.volumes.iter().sum(),
+        fragment_volumes: fracture.volumes.iter().take(20).copied().collect(),
+        volume: model.geo.iter().map(|g| g.volume.to_f64()).sum(),
+        facet_strength_range,
+        capped_strengths: capped,
+        strength_limit: model.law.strength_limit().to_f64(),
+        energy: end.energy.unwrap_or_default(),
+        external_work: end.work,
+        max_balance_error: stepper.max_balance_error(),
+        rejected_points: stepper.rejected(),
+        loop_seconds,
+        setup_seconds,
+        ns_per_tet_step: 1e9 * loop_seconds / (end.step.max(1) as f64 * model.tets.len().max(1) as f64),
+        threads: model.threads_used(),
+        precision: scene.precision,
+        memory_bytes: model.memory_bytes(),
+    };
+    if write {
+        write_outputs(&out.dir, scene, &rows, &summary, &snapshots)?;
+    }
+    Ok(RunResult { rows, summary })
+}

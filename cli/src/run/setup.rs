@@ -1,0 +1,142 @@
+//! What a run builds before its loop: the mesh of a scene, the model with
+//! its capped facet strengths, the time step and the top-face drive.
+
+use std::time::Instant;
+
+use hfdem_kernel::{CohesiveLaw, Real, Weibull};
+use serde::Serialize;
+
+use crate::Error;
+use crate::drive::Drive;
+use crate::explicit::{Model, ModelSpec};
+use crate::gmsh::read_msh;
+use crate::insertion::CohesiveMesh;
+use crate::mesh::{BoxMethod, BoxSpec, TetMesh, box_mesh, paper_case};
+use crate::scene::{Scene, StepRule};
+use crate::strength::assign_strengths;
+
+/// How the time step was chosen (s).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+pub struct TimeStep {
+    /// The step used.
+    pub dt: f64,
+    /// Critical step 2/omega_max from power iteration on M^-1 K (penalty included).
+    pub critical: f64,
+    /// A guaranteed-stable lower bound on the critical step (Gershgorin).
+    pub critical_bound: f64,
+    /// The paper's Eq. (9): alpha l_e / c, with l_e the smallest tet altitude.
+    pub paper_eq9: f64,
+    /// Power iterations used.
+    pub power_iterations: usize,
+    /// True if Eq. (9) exceeds the critical step on this mesh.
+    pub paper_exceeds_critical: bool,
+}
+
+/// What the set-up of a run hands to the loop besides the model.
+#[derive(Debug)]
+pub struct Setup {
+    /// When the set-up started.
+    pub started: Instant,
+    /// The cohesive mesh.
+    pub cmesh: CohesiveMesh,
+    /// Smallest and largest sampled facet strength (MPa).
+    pub facet_strength_range: [f64; 2],
+    /// Facet strengths capped to the law's limit.
+    pub capped: usize,
+    /// The time step (estimated on the f64 model).
+    pub time_step: TimeStep,
+}
+
+/// Builds the tet mesh a scene asks for.
+pub fn scene_mesh(scene: &Scene) -> Result<TetMesh, Error> {
+    if let Some(path) = &scene.mesh.file {
+        return Ok(read_msh(path)?.mesh);
+    }
+    let seed = scene.mesh.seed.unwrap_or(scene.seed);
+    let method = if scene.mesh.structured {
+        BoxMethod::Structured
+    } else {
+        BoxMethod::Unstructured
+    };
+    let s = scene.specimen;
+    let spec = match scene.mesh.h {
+        Some(h) => BoxSpec {
+            lx: s.lx,
+            ly: s.ly,
+            lz: s.lz,
+            h,
+            seed,
+            method,
+        },
+        None => {
+            let paper = paper_case(scene.mesh.case, seed)?;
+            BoxSpec {
+                lx: s.lx,
+                ly: s.ly,
+                lz: s.lz,
+                method,
+                ..paper
+            }
+        }
+    };
+    box_mesh(&spec)
+}
+
+/// The top-face drive of a scene on its model (the default slow-down
+/// lasts two wave transits of the model's height).
+pub fn drive<T: Real>(scene: &Scene, model: &Model<T>) -> Drive {
+    Drive::new(&scene.loading, model.size[2] / scene.elastic().wave_speed())
+}
+
+/// The model of a scene's cohesive mesh, with the smallest and largest
+/// sampled facet strengths and the number capped to the law's limit.
+pub fn build_model(scene: &Scene, cmesh: &CohesiveMesh) -> Result<(Model, [f64; 2], usize), Error> {
+    let law = CohesiveLaw::new(scene.cohesive.params(), scene.cohesive.softening())?;
+    let weibull = Weibull::new(scene.weibull.params())?;
+    let mut strength = assign_strengths(cmesh, &weibull, scene.seed)?;
+    let range = strength
+        .iter()
+        .fold([f64::INFINITY, 0.0f64], |r, s| [r[0].min(*s), r[1].max(*s)]);
+    let limit = law.strength_limit();
+    let floor = limit * hfdem_kernel::MIN_STRENGTH_FRACTION;
+    let mut capped = 0;
+    for s in &mut strength {
+        if !law.admits(*s) {
+            *s = s.clamp(floor, limit);
+            capped += 1;
+        }
+    }
+    let spec = ModelSpec {
+        elastic: scene.elastic(),
+        law,
+        strength: &strength,
+        integration: scene.cohesive.integration,
+    };
+    Ok((Model::new(cmesh, spec)?, range, capped))
+}
+
+/// Chooses the time step (see [`TimeStep`]).
+pub fn time_step(scene: &Scene, model: &Model) -> TimeStep {
+    let (omega2, iterations) = model.omega2_power(5000, 1e-7);
+    let critical = 2.0 / omega2.sqrt();
+    let critical_bound = 2.0 / model.omega2_bound().sqrt();
+    let le = model
+        .geo
+        .iter()
+        .map(|g| g.min_altitude())
+        .fold(f64::INFINITY, f64::min);
+    let paper_eq9 = scene.time.alpha * le / scene.elastic().wave_speed();
+    let safe = scene.time.safety * critical;
+    let dt = match scene.time.rule {
+        StepRule::Critical => safe,
+        StepRule::Paper => paper_eq9.min(safe),
+    };
+    TimeStep {
+        dt,
+        critical,
+        critical_bound,
+        paper_eq9,
+        power_iterations: iterations,
+        paper_exceeds_critical: paper_eq9 > critical,
+    }
+}

@@ -1,0 +1,54 @@
+//! What the loop measures at each step: the state every observer,
+//! monitor and stop criterion reads, whatever it writes.
+
+use crate::explicit::Energy;
+
+/// The largest sampled stress and where it was.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Peak {
+    /// Engineering stress (MPa); 0 before the first positive sample.
+    pub stress: f64,
+    /// Engineering strain.
+    pub strain: f64,
+    /// Index of the sample (the row of the stress-strain record).
+    pub sample: usize,
+}
+
+/// The measured state of the latest step.
+///
+/// The loop asks what is needed of a step once the nodes have moved but
+/// before the forces are computed: then `step`, `time`, `strain` and
+/// `sampled` are this step's, while `reaction`, `stress`, `work`, `peak`
+/// and the energies are still the previous step's. Observers, monitors
+/// and stop criteria see it whole, after the forces.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct StepState {
+    /// Steps taken.
+    pub step: u64,
+    /// Simulated time (s).
+    pub time: f64,
+    /// Engineering strain: top displacement / Lz.
+    pub strain: f64,
+    /// Top reaction (N), with the inertia of the driven nodes during a ramp.
+    pub reaction: f64,
+    /// Engineering stress: `reaction` / (Lx Ly) (MPa).
+    pub stress: f64,
+    /// External work done by the top face (N mm), by the trapezoid rule;
+    /// it starts at the top face's initial kinetic energy.
+    pub work: f64,
+    /// This step is a sample of the stress-strain curve: the first step
+    /// at least one sample spacing of strain past the last sample.
+    pub sampled: bool,
+    /// Samples taken before this one (this one's index if `sampled`).
+    pub samples: usize,
+    /// The largest sampled stress so far (this step's sample included).
+    pub peak: Peak,
+    /// This step's energies (kinetic included), when something asked
+    /// for them.
+    pub energy: Option<Energy>,
+    /// With `energy`: `(work - total) / energy_scale`.
+    pub balance_error: f64,
+    /// With `energy`: the largest of |work| and the total energy measured
+    /// so far in the run, which the balance error is relative to.
+    pub energy_scale: f64,
+}

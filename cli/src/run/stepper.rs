@@ -1,0 +1,201 @@
+//! The explicit step of a run and its measured state: time, strain, the
+//! top reaction, the external work, the curve samples and their peak, the
+//! energy balance. It knows nothing of outputs: it asks what a step must
+//! keep, and fuses the step with the next node update when nothing.
+
+use std::time::Instant;
+
+use hfdem_kernel::Real;
+
+use super::loading::{Loading, SlowDown};
+use super::observer::{Needs, StepView};
+use super::state::{Peak, StepState};
+use crate::explicit::Model;
+
+/// The explicit time stepper of a run.
+#[derive(Debug)]
+pub struct Stepper {
+    dt: f64,
+    height: f64,
+    area: f64,
+    loading: Loading,
+    /// Strain between curve samples.
+    sample_strain: f64,
+    /// Strain at which the next sample is due.
+    next_sample: f64,
+    /// Top-face velocity of the last step.
+    v_prev: f64,
+    /// The last step's forces took this step's node update (the last
+    /// step was fused).
+    fused: bool,
+    /// Largest |work - total energy| seen.
+    max_residual: f64,
+    /// Cohesive points the kernel rejected.
+    rejected: usize,
+    started: Instant,
+    seconds: f64,
+    state: StepState,
+}
+
+impl Stepper {
+    /// The initial state: forces at rest, the top face at its starting
+    /// velocity (v0, or 0 with a ramp), an initial condition whose
+    /// kinetic energy counts as work done on the specimen, not an impulse
+    /// in the first step's reaction. Curve samples are `sample_strain`
+    /// apart, the first one at the first step.
+    pub fn start<T: Real>(model: &mut Model<T>, loading: Loading, dt: f64, sample_strain: f64) -> Self {
+        let started = Instant::now();
+        let (_, rejected) = model.compute_forces(true);
+        let v_start = loading.velocity(0.0);
+        for i in &model.top {
+            model.v[*i as usize][2] = v_start;
+        }
+        let work = model.kinetic(dt);
+        Stepper {
+            dt,
+            height: model.size[2],
+            area: model.size[0] * model.size[1],
+            loading,
+            sample_strain,
+            next_sample: 0.0,
+            v_prev: v_start,
+            fused: false,
+            max_residual: 0.0,
+            rejected,
+            started,
+            seconds: 0.0,
+            state: StepState {
+                work,
+                ..StepState::default()
+            },
+        }
+    }
+
+    /// One explicit step: the nodes move (unless the last step's forces
+    /// moved them), `needs` says what the step must keep, the forces are
+    /// computed (with the next node update if nothing), then the top
+    /// reaction, the work and, if asked, the energies are measured.
+    pub fn step<'a, T: Real>(
+        &'a mut self,
+        model: &'a mut Model<T>,
+        needs: impl FnOnce(&StepState) -> Needs,
+    ) -> StepView<'a, T> {
+        let dt = self.dt;
+        self.loading.adapt(&self.state, model);
+        let v_top = self.loading.velocity(self.state.time + 0.5 * dt);
+        if !self.fused {
+            model.advance(dt, v_top);
+        }
+        let s = &mut self.state;
+        s.time += dt;
+        s.step += 1;
+        s.strain = model.u[model.top[0] as usize][2] / self.height;
+        s.sampled = s.strain >= self.next_sample;
+        s.energy = None;
+        let needs = needs(s) | self.loading.needs(s);
+        self.fused = !needs.state;
+        let (energy, rejected) = if self.fused {
+            let next_v_top = self.loading.velocity(s.time + 0.5 * dt);
+            (None, model.forces_then_advance(dt, next_v_top))
+        } else {
+            let (energy, rejected) = model.compute_forces(needs.energy);
+            (needs.energy.then_some(energy), rejected)
+        };
+        self.rejected += rejected;
+        // Top reaction, with the inertia of the driven nodes during a ramp.
+        let accel = (v_top - self.v_prev) / dt;
+        self.v_prev = v_top;
+        let inertia: f64 = if accel != 0.0 {
+            model.top.iter().map(|i| model.mass[*i as usize]).sum::<f64>() * accel
+        } else {
+            0.0
+        };
+        let reaction = model.force_z(&model.top) + inertia;
+        s.work += 0.5 * (reaction + s.reaction) * v_top * dt;
+        s.reaction = reaction;
+        s.stress = reaction / self.area;
+        if let Some(mut energy) = energy {
+            energy.kinetic = model.kinetic(dt);
+            self.account(energy);
+        }
+        let s = &mut self.state;
+        if s.sampled {
+            self.next_sample = s.strain + self.sample_strain;
+            if s.stress > s.peak.stress {
+                s.peak = Peak {
+                    stress: s.stress,
+                    strain: s.strain,
+                    sample: s.samples,
+                };
+            }
+            s.samples += 1;
+        }
+        StepView {
+            state: &self.state,
+            model: (!self.fused).then_some(&*model),
+        }
+    }
+
+    /// The final state after the last step: its forces and energies
+    /// computed again, the balance closed, the loop's wall time taken.
+    pub fn finish<'a, T: Real>(&'a mut self, model: &'a mut Model<T>) -> StepView<'a, T> {
+        let (mut energy, _) = model.compute_forces(true);
+        energy.kinetic = model.kinetic(self.dt);
+        self.account(energy);
+        let s = &mut self.state;
+        s.sampled = false;
+        s.strain = model.u[model.top[0] as usize][2] / self.height;
+        self.seconds = self.started.elapsed().as_secs_f64();
+        StepView {
+            state: &self.state,
+            model: Some(&*model),
+        }
+    }
+
+    /// Books the step's energies against the external work.
+    fn account(&mut self, energy: crate::explicit::Energy) {
+        let s = &mut self.state;
+        let total = energy.total();
+        s.energy_scale = s.energy_scale.max(s.work.abs()).max(total);
+        s.balance_error = if s.energy_scale > 0.0 {
+            (s.work - total) / s.energy_scale
+        } else {
+            0.0
+        };
+        self.max_residual = self.max_residual.max((s.work - total).abs());
+        s.energy = Some(energy);
+    }
+
+    /// The latest measured state.
+    pub fn state(&self) -> &StepState {
+        &self.state
+    }
+
+    /// Where adaptive loading began to slow down, if it did.
+    pub fn slow_down(&self) -> Option<SlowDown> {
+        self.loading.slow_down()
+    }
+
+    /// Cohesive points the kernel rejected over the run (the final
+    /// evaluation aside).
+    pub fn rejected(&self) -> usize {
+        self.rejected
+    }
+
+    /// Largest |external work - (stored + kinetic + dissipated)| over the
+    /// energy evaluations, relative to the largest energy of the run, as
+    /// explicit codes report it.
+    pub fn max_balance_error(&self) -> f64 {
+        let scale = self.state.energy_scale;
+        if scale > 0.0 {
+            self.max_residual / scale
+        } else {
+            0.0
+        }
+    }
+
+    /// Wall time from [`Stepper::start`] to [`Stepper::finish`] (s).
+    pub fn seconds(&self) -> f64 {
+        self.seconds
+    }
+}

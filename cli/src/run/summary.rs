@@ -1,0 +1,245 @@
+//! What a run reports (`summary.json`) and the files it writes:
+//! `stress_strain.csv`, `summary.json`, `snapshots.pvd` and the plot.
+
+use std::path::Path;
+
+use serde::Serialize;
+
+use super::loading::SlowDown;
+use super::setup::TimeStep;
+use super::stop::StopReason;
+use crate::Error;
+use crate::explicit::Energy;
+use crate::output::{self, Curve, PlotSpec, Row};
+use crate::scene::{Precision, Scene};
+
+/// Everything a run reports (`summary.json`).
+#[derive(Debug, Clone, Serialize)]
+pub struct Summary {
+    /// Tets.
+    pub tets: usize,
+    /// Nodes after splitting.
+    pub nodes: usize,
+    /// Cohesive elements.
+    pub cohesive: usize,
+    /// Mean cohesive facet area (mm^2).
+    pub mean_facet_area: f64,
+    /// Specimen size from the mesh (mm).
+    pub size: [f64; 3],
+    /// Time step.
+    pub time_step: TimeStep,
+    /// Steps taken.
+    pub steps: u64,
+    /// Simulated time (s).
+    pub time: f64,
+    /// Why the loop stopped.
+    pub stop: StopReason,
+    /// Adaptive loading: where the slow-down to v0 began (none without a
+    /// fast phase, or if nothing was damaged).
+    pub slow_down: Option<SlowDown>,
+    /// Tensile strength: the peak engineering stress (MPa). Called
+    /// `strength` in summaries written before the rename.
+    #[serde(alias = "strength")]
+    pub peak_stress: f64,
+    /// Strain at the peak.
+    pub strain_at_peak: f64,
+    /// Elastic modulus (MPa): least-squares slope between 10 % and 50 % of the peak stress, before the peak.
+    pub modulus: Option<f64>,
+    /// How the modulus was fitted.
+    pub modulus_fit: &'static str,
+    /// Cohesive elements with some damage at the end.
+    pub damaged: usize,
+    /// Cohesive elements failed at the end.
+    pub failed: usize,
+    /// Failed facets whose reference normal lies within 30 degrees of z.
+    pub failed_within_30deg_of_z: usize,
+    /// Where the failed facets are: the crack pattern in numbers.
+    pub crack: Crack,
+    /// Fragments at the end.
+    pub fragments: usize,
+    /// Fragment volumes (mm^3), largest first (at most 20).
+    pub fragment_volumes: Vec<f64>,
+    /// Sum of all fragment volumes (mm^3).
+    pub fragment_volume_total: f64,
+    /// Specimen volume (mm^3).
+    pub volume: f64,
+    /// Facet strengths: smallest and largest sampled (MPa). Called
+    /// `strength_range` in summaries written before the rename.
+    #[serde(alias = "strength_range")]
+    pub facet_strength_range: [f64; 2],
+    /// Facet strengths above the law's limit (snap-back), capped to it.
+    pub capped_strengths: usize,
+    /// The cap (MPa).
+    pub strength_limit: f64,
+    /// Energies at the end (N mm).
+    pub energy: Energy,
+    /// External work at the end (N mm).
+    pub external_work: f64,
+    /// Largest |external work - (stored + kinetic + dissipated)| over the
+    /// energy rows, relative to the largest of those energies in the run.
+    pub max_balance_error: f64,
+    /// Cohesive points the kernel rejected (non-finite openings).
+    pub rejected_points: usize,
+    /// Wall time of the explicit loop (s).
+    pub loop_seconds: f64,
+    /// Wall time of mesh, insertion, strengths, time step and (in f32)
+    /// the conversion of the model (s).
+    pub setup_seconds: f64,
+    /// Loop wall time per tet per step (ns), cohesive elements included.
+    pub ns_per_tet_step: f64,
+    /// Worker threads.
+    pub threads: usize,
+    /// Scalar type of the element arithmetic (see [`Precision`]).
+    pub precision: Precision,
+    /// Memory of the model's arrays (bytes).
+    pub memory_bytes: usize,
+}
+
+/// Geometry of the failed facets: one main crack perpendicular to z shows
+/// as a thin band in z whose facets, projected on the x-y plane, cover the
+/// cross-section about once.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+pub struct Crack {
+    /// Area-weighted mean z of the failed facets' centroids (mm).
+    pub mean_z: f64,
+    /// Area-weighted standard deviation of those z (mm).
+    pub std_z: f64,
+    /// Sum over failed facets of area x |n_z|, divided by Lx Ly.
+    pub projected_area_ratio: f64,
+    /// Area-weighted mean |n_z| of the failed facets (1 for a flat crack
+    /// perpendicular to z).
+    pub mean_abs_nz: f64,
+}
+
+/// Writes a run's files to `dir`: the stress-strain CSV, `summary.json`
+/// (scene and summary), the `.pvd` series of `snapshots` (time, file
+/// name) if any, and the stress-strain plot if the scene asks for it.
+pub fn write_outputs(
+    dir: &Path,
+    scene: &Scene,
+    rows: &[Row],
+    summary: &Summary,
+    snapshots: &[(f64, String)],
+) -> Result<(), Error> {
+    output::write_text(dir, "stress_strain.csv", &output::rows_csv(rows))?;
+    #[derive(Serialize)]
+    struct Doc<'a> {
+        scene: &'a Scene,
+        summary: &'a Summary,
+    }
+    let json = serde_json::to_string_pretty(&Doc { scene, summary })
+        .map_err(|e| Error::io(dir, std::io::Error::other(e)))?;
+    output::write_text(dir, "summary.json", &json)?;
+    if !snapshots.is_empty() {
+        let list: Vec<(f64, &str)> = snapshots.iter().map(|(t, n)| (*t, n.as_str())).collect();
+        crate::vtu::write_pvd(&dir.join("snapshots.pvd"), &list)?;
+    }
+    if scene.output.plot {
+        let curve = Curve {
+            label: String::new(),
+            points: rows.iter().map(|r| (r.strain * 1e3, r.stress)).collect(),
+        };
+        let bottom = Curve {
+            label: "bottom reaction".into(),
+            points: rows.iter().map(|r| (r.strain * 1e3, r.bottom_stress)).collect(),
+        };
+        let top = Curve {
+            label: "top reaction".into(),
+            ..curve
+        };
+        output::plot_curves(
+            dir,
+            "stress_strain",
+            &PlotSpec {
+                title: "Direct tension: engineering stress-strain",
+                x_label: "strain (10^-3)",
+                y_label: "stress (MPa)",
+            },
+            &[top, bottom],
+        )?;
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::study::{Measures, Record};
+
+    /// `runs/paper-case1-s1/result.json` of a one-run mesh study written
+    /// before the rename of `Summary::strength` (curve cut to 3 rows).
+    const OLD_RESULT: &str = r#"{"id": "paper-case1-s1", "group": "case 1", "series": "paper", "seed": 1,
+        "measures": {"tets": 681, "cohesive": 1262, "mean_facet_area": 0.03856648717030981,
+        "strength": 433.6948479722655, "strain_at_peak": 0.00133836832064873, "modulus": 317872.11830916343,
+        "fragments": 2, "failed": 26, "failed_within_30deg_of_z": 10, "dissipated": 0.061690432837358325,
+        "external_work": 0.550791168352811, "max_balance_error": 0.0007272149139267925, "capped_strengths": 0,
+        "dt": 1.2275004775193309e-09, "steps": 9450, "stop": "post_peak_drop", "loop_seconds": 0.490833503,
+        "setup_seconds": 0.03424149, "ns_per_tet_step": 76.27026905655393}, "error": null,
+        "curve": [[1.4730005730231971e-07, 0.7580326165712837], [3.535201375255672e-06, 10.577968741981467],
+        [6.923102693209022e-06, 9.15837612211155]]}"#;
+
+    fn summary() -> Summary {
+        Summary {
+            tets: 1,
+            nodes: 4,
+            cohesive: 0,
+            mean_facet_area: 0.0,
+            size: [1.0; 3],
+            time_step: TimeStep::default(),
+            steps: 10,
+            time: 1e-8,
+            stop: StopReason::EndStrain,
+            slow_down: None,
+            peak_stress: 421.5,
+            strain_at_peak: 1.3e-3,
+            modulus: None,
+            modulus_fit: "",
+            damaged: 0,
+            failed: 0,
+            failed_within_30deg_of_z: 0,
+            crack: Crack::default(),
+            fragments: 1,
+            fragment_volumes: vec![1.0],
+            fragment_volume_total: 1.0,
+            volume: 1.0,
+            facet_strength_range: [207.5, 570.2],
+            capped_strengths: 0,
+            strength_limit: 1917.0,
+            energy: Energy::default(),
+            external_work: 0.0,
+            max_balance_error: 0.0,
+            rejected_points: 0,
+            loop_seconds: 0.0,
+            setup_seconds: 0.0,
+            ns_per_tet_step: 0.0,
+            threads: 1,
+            precision: Precision::F64,
+            memory_bytes: 0,
+        }
+    }
+
+    #[test]
+    fn old_result_json_still_reads() {
+        let r: Record = serde_json::from_str(OLD_RESULT).unwrap();
+        let m = r.measures.unwrap();
+        assert_eq!(
+            (r.id.as_str(), m.strength, m.steps),
+            ("paper-case1-s1", 433.6948479722655, 9450)
+        );
+        assert_eq!(r.curve.len(), 3);
+        // What a study keeps of a summary is still written under the old name.
+        let now = serde_json::to_value(Measures::of(&summary())).unwrap();
+        assert_eq!(now["strength"], 421.5);
+        let old: serde_json::Value = serde_json::from_str(OLD_RESULT).unwrap();
+        let keys = |v: &serde_json::Value| v.as_object().unwrap().keys().cloned().collect::<Vec<_>>();
+        assert_eq!(keys(&now), keys(&old["measures"]));
+    }
+
+    #[test]
+    fn summary_names_say_what_they_are() {
+        let v = serde_json::to_value(summary()).unwrap();
+        assert_eq!(v["peak_stress"], 421.5);
+        assert_eq!(v["facet_strength_range"][1], 570.2);
+        assert!(v.get("strength").is_none() && v.get("strength_range").is_none());
+    }
+}
