@@ -1,11 +1,11 @@
 //! A direct tension run (the paper's Section 3.1), from scene to results:
 //! scene -> mesh -> insertion -> strengths -> explicit loop -> outputs.
 //!
-//! The loop ([`explicit_loop`]) steps the model, monitors it, feeds each
+//! The loop (`explicit_loop.rs`) steps the model, monitors it, feeds each
 //! step to its observers and stops; the outputs are observers: the
-//! stress-strain record ([`record`]), the VTU snapshots ([`snapshots`]),
-//! the crack and fragment statistics ([`fracture`]) and the progress
-//! report ([`progress`]). What the run reports is in [`summary`].
+//! stress-strain record (`record.rs`), the VTU snapshots (`snapshots.rs`),
+//! the crack and fragment statistics (`fracture.rs`) and the progress
+//! report (`progress.rs`). What the run reports is in [`Summary`].
 
 mod damage;
 mod explicit_loop;
