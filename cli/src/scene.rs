@@ -397,10 +397,7 @@ pub struct OutputScene {
     /// Output folder.
     pub dir: PathBuf,
     /// Rows of `stress_strain.csv` per unit of the onset strain sigma_0/E
-    /// ([`Scene::onset_strain`]). (The run, `cli/src/run.rs`, still
-    /// computes this strain and the snapshots' from
-    /// `cohesive.normal_strength` instead of `weibull.scale`: the same
-    /// strain unless a scene sets the two apart.)
+    /// ([`Scene::onset_strain`]).
     pub rows_per_onset_strain: usize,
     /// VTU snapshots spread evenly up to the onset strain sigma_0/E
     /// ([`Scene::onset_strain`]), on top of the ones at the peak, just
