@@ -4,7 +4,7 @@
 
 use hfdem_kernel::Real;
 
-use super::first_pass::{ElementShare, PassResult, Shared};
+use super::work::{ElementShare, PassResult, Shared};
 use super::{ELEMENT_NODES, FACE, FaceLinks, TetBlock};
 use crate::solver::central_difference::BlockUpdate;
 use crate::solver::cohesive::{self, CohesiveChunk, POINTS, Rule, SlotForces, penalty};

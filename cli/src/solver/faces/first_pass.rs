@@ -1,13 +1,14 @@
 //! The face assembly's first pass over one part.
 
-use hfdem_kernel::{CohesiveLaw, CohesiveState, Real};
+use hfdem_kernel::Real;
 
 use super::FaceLinks;
 use super::TetBlock;
 use super::block::{BlockAt, BlockIo, SlowWork, block_pass};
+use super::work::{ElementShare, PassResult, Shared};
 use crate::solver::central_difference::{BlockUpdate, NodeUpdate};
 use crate::solver::lanes::{Avx2, Baseline, Isa, LANES, Lanes, Simd};
-use crate::solver::layout::{Energy, Part};
+use crate::solver::layout::Part;
 
 /// One part's share of the first pass.
 #[derive(Debug)]
@@ -34,60 +35,6 @@ pub struct PartPass<'a, T> {
     pub cross: ElementShare<'a, T>,
     /// The node update fused into the pass, if asked for.
     pub update: Option<NodeUpdate<'a>>,
-}
-
-/// A part's range of cohesive elements, mutable.
-#[derive(Debug)]
-pub struct ElementShare<'a, T> {
-    /// Elements (model order).
-    pub range: core::ops::Range<usize>,
-    /// Point states.
-    pub state: &'a mut [CohesiveState<T>],
-    /// Elastic flags.
-    pub elastic: &'a mut [bool],
-    /// Node-force slots.
-    pub forces: &'a mut [[T; 3]],
-}
-
-/// What the first pass reads of the whole model.
-#[derive(Debug, Clone, Copy)]
-pub struct Shared<'a, T> {
-    /// Node displacements.
-    pub u: &'a [[f64; 3]],
-    /// Lamé constants.
-    pub lambda: T,
-    /// See `lambda`.
-    pub mu: T,
-    /// Point law.
-    pub law: &'a CohesiveLaw<T>,
-    /// Cohesive element data.
-    pub cohesive: CohesiveData<'a, T>,
-}
-
-/// The read-only cohesive arrays.
-#[derive(Debug, Clone, Copy)]
-pub struct CohesiveData<'a, T> {
-    /// Node ids.
-    pub nodes: &'a [[u32; 6]],
-    /// Reference positions.
-    pub x0: &'a [[[T; 3]; 3]],
-    /// Point weights.
-    pub weight: &'a [T],
-    /// Point strengths.
-    pub strength: &'a [T],
-    /// Fast-path limits.
-    pub limit2: &'a [T],
-}
-
-/// Result of a part's first pass.
-#[derive(Debug, Clone, Copy, Default)]
-pub struct PassResult {
-    /// Energies (when asked for).
-    pub energy: Energy,
-    /// Points the kernel rejected.
-    pub rejected: usize,
-    /// Tets with a slow face.
-    pub slow_tets: usize,
 }
 
 /// First pass over one part: every tet's and face's fast-path force on

@@ -32,9 +32,11 @@
 mod block;
 mod first_pass;
 mod second_pass;
+mod work;
 
-pub use first_pass::{CohesiveData, ElementShare, PartPass, PassResult, Shared, first_pass};
+pub use first_pass::{PartPass, first_pass};
 pub use second_pass::{PartFinish, second_pass};
+pub use work::{CohesiveData, ElementShare, PassResult, Shared};
 
 use hfdem_kernel::{CohesiveLaw, Real};
 
