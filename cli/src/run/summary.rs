@@ -39,7 +39,6 @@ pub struct Summary {
     pub slow_down: Option<SlowDown>,
     /// Tensile strength: the peak engineering stress (MPa). Called
     /// `strength` in summaries written before the rename.
-    #[serde(alias = "strength")]
     pub peak_stress: f64,
     /// Strain at the peak.
     pub strain_at_peak: f64,
@@ -65,7 +64,6 @@ pub struct Summary {
     pub volume: f64,
     /// Facet strengths: smallest and largest sampled (MPa). Called
     /// `strength_range` in summaries written before the rename.
-    #[serde(alias = "strength_range")]
     pub facet_strength_range: [f64; 2],
     /// Facet strengths above the law's limit (snap-back), capped to it.
     pub capped_strengths: usize,
