@@ -390,6 +390,15 @@ mod tests {
 
     fn eval(c: &mut Cohesive, u: &[[f64; 3]]) -> [[f64; 3]; 6] {
         let law = CohesiveLaw::new(LawParams::PAPER, Softening::Linear).unwrap();
+        eval_with(&law, c, u).0
+    }
+
+    /// The element's node forces and energies at `u` under `law`.
+    fn eval_with(
+        law: &CohesiveLaw<f64>,
+        c: &mut Cohesive,
+        u: &[[f64; 3]],
+    ) -> ([[f64; 3]; 6], CohesiveEnergy) {
         let mut f = [[0.0; 3]; 6];
         let chunk = CohesiveChunk {
             nodes: &c.nodes,
@@ -401,8 +410,8 @@ mod tests {
             limit2: &c.limit2,
             integration: c.integration,
         };
-        forces(&law, chunk, u, NodeForces { f: &mut f, offset: 0 }, false);
-        f
+        let (e, _) = forces(law, chunk, u, NodeForces { f: &mut f, offset: 0 }, true);
+        (f, e)
     }
 
     #[test]
@@ -459,18 +468,7 @@ mod tests {
                 let run = |elastic: bool| {
                     let mut c = one(rule);
                     c.elastic[0] = elastic;
-                    let mut f = [[0.0; 3]; 6];
-                    let chunk = CohesiveChunk {
-                        nodes: &c.nodes,
-                        x0: &c.x0,
-                        weight: &c.weight,
-                        strength: &c.strength,
-                        state: &mut c.state,
-                        elastic: &mut c.elastic,
-                        limit2: &c.limit2,
-                        integration: c.integration,
-                    };
-                    let (e, _) = forces(&law, chunk, &u, NodeForces { f: &mut f, offset: 0 }, true);
+                    let (f, e) = eval_with(&law, &mut c, &u);
                     (f, e, c.state[0].damage)
                 };
                 let (fast, e_fast, _) = run(true);

@@ -17,6 +17,7 @@ use hfdem_kernel::{LawParams, Real};
 
 use super::Frame;
 use crate::solver::lanes::Arith;
+use crate::solver::solid::dot;
 
 /// The penalty stiffnesses of a law (N/mm^3).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -91,12 +92,6 @@ pub fn isotropic<A: Arith>(k: A, d: [A; 3]) -> [A; 3] {
 #[inline(always)]
 pub fn isotropic_energy<A: Arith>(half_k: A, d2: A) -> A {
     half_k * d2
-}
-
-/// Dot product.
-#[inline(always)]
-fn dot<T: Real>(a: [T; 3], b: [T; 3]) -> T {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
 #[cfg(test)]
