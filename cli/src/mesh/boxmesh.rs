@@ -13,7 +13,7 @@
 //! Delaunay/frontal-like facets in every direction, unlike a cube split:
 //! interior facets average about 0.35-0.37 h^2 (so the paper's Table 2 areas,
 //! quoted for gmsh sizes 0.25..0.075 mm, need h = 0.33..0.096 mm here: see
-//! [`PAPER_CASES`]).
+//! [`PAPER_CASES`](super::cases::PAPER_CASES)).
 //!
 //! [`BoxMethod::Structured`]: `n_i` cubes per axis, each split into six tets
 //! around its main diagonal (Kuhn/Freudenthal); facets on a few planes only.
@@ -22,8 +22,11 @@ use rand_chacha::ChaCha12Rng;
 use rand_core::{Rng, SeedableRng};
 use serde::Serialize;
 
+use super::TetMesh;
 use super::delaunay::{self, DelaunayError};
-use super::{TetMesh, dihedral_angles, morton_codes};
+use super::geometry::tet_volume;
+use super::quality::dihedral_angles;
+use super::spatial_order::morton_codes;
 use crate::Error;
 
 /// Maximum jitter, as a fraction of the lattice spacing, per axis.
@@ -64,69 +67,6 @@ pub struct BoxSpec {
     pub seed: u64,
     /// Mesh method.
     pub method: BoxMethod,
-}
-
-/// One of the paper's Table 2 meshes.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct PaperCase {
-    /// Case number 1..4.
-    pub case: u8,
-    /// The paper's nominal mesh size (mm).
-    pub paper_h: f64,
-    /// The paper's average facet area (mm^2), the target.
-    pub mean_facet_area: f64,
-    /// The `h` of this mesher that hits `mean_facet_area` (mm).
-    pub h: f64,
-}
-
-/// Table 2 of the paper: nominal size and average facet area, with the `h`
-/// of [`box_mesh`] that reproduces that average within 5 % for the specimen
-/// 1.5 x 0.5 x 2.5 mm (calibrated with `hfdem mesh`, see the tests).
-pub const PAPER_CASES: [PaperCase; 4] = [
-    PaperCase {
-        case: 1,
-        paper_h: 0.25,
-        mean_facet_area: 0.038,
-        h: 0.33,
-    },
-    PaperCase {
-        case: 2,
-        paper_h: 0.15,
-        mean_facet_area: 0.01268,
-        h: 0.186,
-    },
-    PaperCase {
-        case: 3,
-        paper_h: 0.1,
-        mean_facet_area: 0.00611,
-        h: 0.13,
-    },
-    PaperCase {
-        case: 4,
-        paper_h: 0.075,
-        mean_facet_area: 0.00336,
-        h: 0.096,
-    },
-];
-
-/// The specimen of the paper (1.5 x 0.5 x 2.5 mm, load along z) meshed for
-/// Table 2 case `case` (1..4).
-pub fn paper_case(case: u8, seed: u64) -> Result<BoxSpec, Error> {
-    let c = PAPER_CASES
-        .iter()
-        .find(|c| c.case == case)
-        .ok_or_else(|| Error::InvalidValue {
-            field: "case".into(),
-            reason: format!("{case} is not a Table 2 case (1..4)"),
-        })?;
-    Ok(BoxSpec {
-        lx: 1.5,
-        ly: 0.5,
-        lz: 2.5,
-        h: c.h,
-        seed,
-        method: BoxMethod::Unstructured,
-    })
 }
 
 /// Cells per axis: `n_i` is within 1 of `floor` or `ceil` of `L_i / h` (at least 1),
@@ -230,7 +170,7 @@ fn structured(n: [usize; 3], a: [f64; 3], l: [f64; 3]) -> TetMesh {
                         tet[s + 1] = id(c[0], c[1], c[2]);
                     }
                     let q = tet.map(|v| nodes[v as usize]);
-                    if super::tet_volume(q) < 0.0 {
+                    if tet_volume(q) < 0.0 {
                         tet.swap(0, 1);
                     }
                     tets.push(tet);
@@ -396,6 +336,5 @@ mod tests {
             method: BoxMethod::Unstructured,
         };
         assert!(box_mesh(&spec).unwrap_err().to_string().contains("ly"));
-        assert!(paper_case(5, 0).is_err());
     }
 }

@@ -1,0 +1,39 @@
+//! Small vector and simplex geometry: differences, dot and cross products,
+//! lengths, the signed volume of a tetrahedron and the area and normal of a
+//! triangle.
+
+pub(crate) fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+
+pub(crate) fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+pub(crate) fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+pub(crate) fn norm(a: [f64; 3]) -> f64 {
+    dot(a, a).sqrt()
+}
+
+/// Signed volume of the tetrahedron `abcd`: `(b-a)·((c-a)×(d-a)) / 6` (mm^3).
+pub fn tet_volume(p: [[f64; 3]; 4]) -> f64 {
+    dot(sub(p[1], p[0]), cross(sub(p[2], p[0]), sub(p[3], p[0]))) / 6.0
+}
+
+/// Area (mm^2) and unit right-hand normal of the triangle `abc`.
+pub fn triangle_area_normal(a: [f64; 3], b: [f64; 3], c: [f64; 3]) -> (f64, [f64; 3]) {
+    let n = cross(sub(b, a), sub(c, a));
+    let l = norm(n);
+    if l > 0.0 {
+        (0.5 * l, [n[0] / l, n[1] / l, n[2] / l])
+    } else {
+        (0.0, [0.0; 3])
+    }
+}
