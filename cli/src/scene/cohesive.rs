@@ -1,0 +1,117 @@
+//! The cohesive law (Table 1) and where and how its elements are integrated.
+
+use hfdem_kernel::{LawParams, Softening};
+use serde::{Deserialize, Serialize};
+
+use crate::insertion::Region;
+
+/// Integration rule over a cohesive facet.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Integration {
+    /// Newton-Cotes: one point at each node pair (default: decouples the
+    /// node pairs, so the stiff penalty produces no spurious traction
+    /// oscillations, and costs 3 law calls with no interpolation).
+    #[default]
+    Nodal,
+    /// 3-point Gauss rule inside the facet.
+    Gauss,
+}
+
+impl From<Integration> for crate::solver::cohesive::Rule {
+    fn from(i: Integration) -> Self {
+        match i {
+            Integration::Nodal => Self::Nodal,
+            Integration::Gauss => Self::Gauss,
+        }
+    }
+}
+
+/// Softening branch, by name.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SofteningScene {
+    /// Energy-consistent linear softening (default).
+    #[default]
+    Linear,
+    /// Eq. (2) as printed (dissipates 6.69 G1c with Table 1; comparison only).
+    PrintedEq2,
+}
+
+/// Cohesive law and elements.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct CohesiveScene {
+    /// K1 (N/mm^3).
+    pub normal_stiffness: f64,
+    /// K2 = K3 (N/mm^3).
+    pub shear_stiffness: f64,
+    /// sigma_0 of the law, the reference normal strength (MPa). It sets
+    /// no facet's strength: each facet's normal strength is its Eq. (8)
+    /// sample, whose scale is the other sigma_0, `weibull.scale`. This
+    /// value fixes, with `shear_strength`, the ratio tau_0/sigma_0 that
+    /// gives a facet of normal strength `s` its shear strength
+    /// `s tau_0/sigma_0`, and the law must not snap back at it
+    /// ([`Scene::validate`](super::Scene::validate)). Changing it alone changes every facet's shear
+    /// strength, not its normal strength. Table 1: 440 MPa, like
+    /// `weibull.scale`.
+    pub normal_strength: f64,
+    /// tau_0 of the law, the reference shear strength (MPa): the shear
+    /// strength of a facet whose normal strength is `normal_strength`.
+    /// Only the ratio tau_0/sigma_0 matters: a facet of Eq. (8) normal
+    /// strength `s` has shear strength `s tau_0/sigma_0`.
+    pub shear_strength: f64,
+    /// G1c (N/mm).
+    pub normal_toughness: f64,
+    /// G_shear_c (N/mm).
+    pub shear_toughness: f64,
+    /// Exponent gamma of Eq. (5).
+    pub exponent: f64,
+    /// Softening branch.
+    pub softening: SofteningScene,
+    /// Facet integration rule.
+    pub integration: Integration,
+    /// Where cohesive elements are inserted.
+    pub region: Region,
+}
+
+impl Default for CohesiveScene {
+    fn default() -> Self {
+        let p = LawParams::PAPER;
+        CohesiveScene {
+            normal_stiffness: p.normal_stiffness,
+            shear_stiffness: p.shear_stiffness,
+            normal_strength: p.normal_strength,
+            shear_strength: p.shear_strength,
+            normal_toughness: p.normal_toughness,
+            shear_toughness: p.shear_toughness,
+            exponent: p.exponent,
+            softening: SofteningScene::Linear,
+            integration: Integration::Nodal,
+            region: Region::All,
+        }
+    }
+}
+
+impl CohesiveScene {
+    /// The kernel's parameters.
+    pub fn params(&self) -> LawParams<f64> {
+        LawParams {
+            normal_stiffness: self.normal_stiffness,
+            shear_stiffness: self.shear_stiffness,
+            normal_strength: self.normal_strength,
+            shear_strength: self.shear_strength,
+            normal_toughness: self.normal_toughness,
+            shear_toughness: self.shear_toughness,
+            exponent: self.exponent,
+        }
+    }
+
+    /// The kernel's softening.
+    pub fn softening(&self) -> Softening {
+        match self.softening {
+            SofteningScene::Linear => Softening::Linear,
+            SofteningScene::PrintedEq2 => Softening::PrintedEq2,
+        }
+    }
+}

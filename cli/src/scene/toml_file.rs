@@ -1,0 +1,85 @@
+//! Scenes as TOML: parsing (unknown fields are errors naming the field and
+//! line) and reading a scene file, each followed by the value checks.
+
+use std::path::Path;
+
+use super::Scene;
+use crate::Error;
+
+impl Scene {
+    /// Parses a TOML scene; unknown fields are errors naming the field and line.
+    pub fn from_toml(text: &str, path: &Path) -> Result<Self, Error> {
+        let scene: Scene = toml::from_str(text).map_err(|e| {
+            let line = e
+                .span()
+                .map(|s| text[..s.start.min(text.len())].matches('\n').count() + 1)
+                .unwrap_or(0);
+            Error::SceneFile {
+                path: path.to_path_buf(),
+                line,
+                reason: e.message().to_string(),
+            }
+        })?;
+        scene.validate()?;
+        Ok(scene)
+    }
+
+    /// Reads a TOML scene file.
+    pub fn read(path: &Path) -> Result<Self, Error> {
+        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+        Self::from_toml(&text, path)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scene::precision::Precision;
+
+    #[test]
+    fn default_scene_round_trips_works() {
+        let s = Scene::default();
+        s.validate().unwrap();
+        let text = toml::to_string(&s).unwrap();
+        assert_eq!(Scene::from_toml(&text, Path::new("x.toml")).unwrap(), s);
+    }
+
+    #[test]
+    fn precision_round_trips_works() {
+        let s = Scene::from_toml("precision = \"f32\"\n", Path::new("p.toml")).unwrap();
+        assert_eq!(s.precision, Precision::F32);
+        let text = toml::to_string(&s).unwrap();
+        assert!(text.contains("precision = \"f32\""), "{text}");
+        assert_eq!(Scene::from_toml(&text, Path::new("p.toml")).unwrap(), s);
+        assert_eq!(Scene::default().precision, Precision::F64);
+        let e = Scene::from_toml("precision = \"f16\"\n", Path::new("p.toml")).unwrap_err();
+        assert!(e.to_string().contains("p.toml:1"), "{e}");
+    }
+
+    #[test]
+    fn unknown_field_fails_with_line() {
+        let e = Scene::from_toml("seed = 2\n[material]\nyoungs = 3\n", Path::new("s.toml")).unwrap_err();
+        let msg = e.to_string();
+        assert!(msg.contains("s.toml:3") && msg.contains("youngs"), "{msg}");
+    }
+
+    #[test]
+    fn impossible_values_fail_naming_field() {
+        let cases = [
+            ("[material]\npoisson_ratio = 0.5\n", "material.poisson_ratio"),
+            ("[material]\nyoungs_modulus = -1.0\n", "material.youngs_modulus"),
+            ("[mesh]\nh = 3.0\n", "mesh.h"),
+            ("[loading]\nvelocity = nan\n", "loading.velocity"),
+            ("[time]\nsafety = 1.5\n", "time.safety"),
+            ("[time]\nmass_scaling = 0.0\n", "time.mass_scaling"),
+            ("[loading]\nfast_velocity = -5.0\n", "loading.fast_velocity"),
+            ("[cohesive]\nnormal_strength = 5000.0\n", "cohesive"),
+        ];
+        for (text, field) in cases {
+            let msg = Scene::from_toml(text, Path::new("s.toml"))
+                .unwrap_err()
+                .to_string();
+            assert!(msg.contains(field), "{text}: {msg}");
+        }
+    }
+}

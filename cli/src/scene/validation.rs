@@ -1,0 +1,106 @@
+//! The checks of a scene's values: impossible values are errors naming the
+//! field.
+
+use super::Scene;
+use crate::Error;
+use crate::insertion::Region;
+
+fn invalid(field: &str, reason: impl Into<String>) -> Error {
+    Error::InvalidValue {
+        field: field.into(),
+        reason: reason.into(),
+    }
+}
+
+fn positive(field: &str, x: f64) -> Result<(), Error> {
+    if x.is_finite() && x > 0.0 {
+        Ok(())
+    } else {
+        Err(invalid(field, format!("{x} must be finite and positive")))
+    }
+}
+
+impl Scene {
+    /// Rejects impossible values, naming the field.
+    pub fn validate(&self) -> Result<(), Error> {
+        let s = &self.specimen;
+        positive("specimen.lx", s.lx)?;
+        positive("specimen.ly", s.ly)?;
+        positive("specimen.lz", s.lz)?;
+        if self.mesh.file.is_none() {
+            if let Some(h) = self.mesh.h {
+                positive("mesh.h", h)?;
+                if h > s.lx.min(s.ly).min(s.lz) {
+                    return Err(invalid(
+                        "mesh.h",
+                        format!("{h} mm is larger than the specimen's smallest side"),
+                    ));
+                }
+            } else if !(1..=4).contains(&self.mesh.case) {
+                return Err(invalid(
+                    "mesh.case",
+                    format!("{} is not a Table 2 case (1..4)", self.mesh.case),
+                ));
+            }
+        }
+        let m = &self.material;
+        positive("material.youngs_modulus", m.youngs_modulus)?;
+        positive("material.density", m.density)?;
+        if !(m.poisson_ratio > -1.0 && m.poisson_ratio < 0.5) {
+            return Err(invalid(
+                "material.poisson_ratio",
+                format!("{} must lie in (-1, 0.5)", m.poisson_ratio),
+            ));
+        }
+        hfdem_kernel::CohesiveLaw::new(self.cohesive.params(), self.cohesive.softening())
+            .map_err(|e| invalid("cohesive", e.to_string()))?;
+        hfdem_kernel::Weibull::new(self.weibull.params()).map_err(|e| invalid("weibull", e.to_string()))?;
+        let l = &self.loading;
+        if !l.velocity.is_finite() || l.velocity == 0.0 {
+            return Err(invalid(
+                "loading.velocity",
+                format!("{} must be finite and non-zero", l.velocity),
+            ));
+        }
+        if !(l.ramp_time.is_finite() && l.ramp_time >= 0.0) {
+            return Err(invalid("loading.ramp_time", "must be finite and >= 0"));
+        }
+        if !l.fast_velocity.is_finite() || (l.fast_velocity != 0.0 && l.fast_velocity * l.velocity < 0.0) {
+            return Err(invalid(
+                "loading.fast_velocity",
+                format!(
+                    "{} must be finite and 0 (off) or of the sign of loading.velocity",
+                    l.fast_velocity
+                ),
+            ));
+        }
+        if !(l.slow_down_time.is_finite() && l.slow_down_time >= 0.0) {
+            return Err(invalid("loading.slow_down_time", "must be finite and >= 0"));
+        }
+        if !(l.stop_fraction >= 0.0 && l.stop_fraction < 1.0) {
+            return Err(invalid("loading.stop_fraction", "must lie in [0, 1)"));
+        }
+        positive("loading.end_strain", l.end_strain)?;
+        if !(l.end_time.is_finite() && l.end_time >= 0.0) {
+            return Err(invalid("loading.end_time", "must be finite and >= 0"));
+        }
+        let t = &self.time;
+        if !(t.safety > 0.0 && t.safety <= 1.0) {
+            return Err(invalid("time.safety", format!("{} must lie in (0, 1]", t.safety)));
+        }
+        positive("time.alpha", t.alpha)?;
+        positive("time.mass_scaling", t.mass_scaling)?;
+        if self.output.rows_per_onset_strain == 0 {
+            return Err(invalid("output.rows_per_onset_strain", "must be at least 1"));
+        }
+        if self.output.energy_every == 0 {
+            return Err(invalid("output.energy_every", "must be at least 1"));
+        }
+        if let Region::Slab { axis, .. } = self.cohesive.region
+            && axis > 2
+        {
+            return Err(invalid("cohesive.region.axis", "must be 0, 1 or 2"));
+        }
+        Ok(())
+    }
+}
