@@ -308,7 +308,7 @@ pub fn mean_and_spread(label: &str, color: usize, groups: &[(f64, Vec<f64>)]) ->
         if v.is_empty() {
             continue;
         }
-        let m = super::Moments::of(v);
+        let m = super::statistics::Moments::of(v);
         mean.push((*x, m.mean));
         bars.push((*x, m.mean - m.std));
         bars.push((*x, m.mean + m.std));

@@ -10,10 +10,12 @@ use std::path::Path;
 use serde::{Deserialize, Serialize};
 
 use super::figures::{Chart, Kind, Series, mean_and_spread, plot, strength_histogram};
+use super::groups::GroupStats;
 use super::mesh::TABLE2_SIZE_MM;
-use super::{
-    Change, Ensemble, GroupStats, Moments, Record, RunSpec, group_table, report_header, signed_percent, tag,
-};
+use super::record::{Measures, Record};
+use super::report::{group_table, report_header, signed_percent};
+use super::spec::{Ensemble, RunSpec, tag};
+use super::statistics::{Change, Moments};
 use crate::Error;
 use crate::strength_stats::{StrengthSample, histogram_csv, statistics};
 
@@ -196,7 +198,7 @@ impl WeibullStudy {
             &curves,
         )?;
         // Figure 6b: strength and modulus against m0.
-        let per_m0 = |f: &dyn Fn(&super::Measures) -> Option<f64>| -> Vec<(f64, Vec<f64>)> {
+        let per_m0 = |f: &dyn Fn(&Measures) -> Option<f64>| -> Vec<(f64, Vec<f64>)> {
             self.moduli
                 .iter()
                 .map(|&m0| {

@@ -1,0 +1,136 @@
+//! What a study keeps of a run: its measures and curve, `runs/<id>/result.json`.
+
+use serde::{Deserialize, Serialize};
+
+use super::figures;
+use crate::run::Summary;
+
+/// What a study keeps of one run's [`Summary`].
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Measures {
+    /// Tets.
+    pub tets: usize,
+    /// Cohesive elements.
+    pub cohesive: usize,
+    /// Mean cohesive facet area (mm^2).
+    pub mean_facet_area: f64,
+    /// Tensile strength: peak engineering stress (MPa).
+    pub strength: f64,
+    /// Strain at the peak.
+    pub strain_at_peak: f64,
+    /// Elastic modulus (MPa), fitted between 10 % and 50 % of the peak.
+    pub modulus: Option<f64>,
+    /// Fragments at the end.
+    pub fragments: usize,
+    /// Failed cohesive elements at the end.
+    pub failed: usize,
+    /// Failed facets whose normal lies within 30 degrees of z (crack perpendicular to the load).
+    pub failed_within_30deg_of_z: usize,
+    /// Dissipated energy at the end (N mm).
+    pub dissipated: f64,
+    /// External work at the end (N mm).
+    pub external_work: f64,
+    /// Largest relative energy balance error.
+    pub max_balance_error: f64,
+    /// Facet strengths capped to the law's limit.
+    pub capped_strengths: usize,
+    /// Time step (s).
+    pub dt: f64,
+    /// Steps taken.
+    pub steps: u64,
+    /// Why the run stopped.
+    pub stop: String,
+    /// Wall time of the explicit loop (s).
+    pub loop_seconds: f64,
+    /// Wall time of the setup (s).
+    pub setup_seconds: f64,
+    /// Loop wall time per tet per step (ns).
+    pub ns_per_tet_step: f64,
+}
+
+impl Measures {
+    /// The measures of a run's summary.
+    pub fn of(s: &Summary) -> Self {
+        Measures {
+            tets: s.tets,
+            cohesive: s.cohesive,
+            mean_facet_area: s.mean_facet_area,
+            strength: s.peak_stress,
+            strain_at_peak: s.strain_at_peak,
+            modulus: s.modulus,
+            fragments: s.fragments,
+            failed: s.failed,
+            failed_within_30deg_of_z: s.failed_within_30deg_of_z,
+            dissipated: s.energy.dissipated,
+            external_work: s.external_work,
+            max_balance_error: s.max_balance_error,
+            capped_strengths: s.capped_strengths,
+            dt: s.time_step.dt,
+            steps: s.steps,
+            stop: serde_json::to_value(s.stop)
+                .ok()
+                .and_then(|v| v.as_str().map(str::to_string))
+                .unwrap_or_default(),
+            loop_seconds: s.loop_seconds,
+            setup_seconds: s.setup_seconds,
+            ns_per_tet_step: s.ns_per_tet_step,
+        }
+    }
+
+    /// Wall time of the run: setup and loop (s).
+    pub fn wall_seconds(&self) -> f64 {
+        self.loop_seconds + self.setup_seconds
+    }
+
+    /// The same with the wall-time fields zeroed: what must not depend on
+    /// the machine, the shard or the number of parallel runs.
+    pub fn without_timing(&self) -> Self {
+        Measures {
+            loop_seconds: 0.0,
+            setup_seconds: 0.0,
+            ns_per_tet_step: 0.0,
+            ..self.clone()
+        }
+    }
+}
+
+/// One finished run: `runs/<id>/result.json`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Record {
+    /// The spec's id.
+    pub id: String,
+    /// The spec's group.
+    pub group: String,
+    /// The spec's series.
+    pub series: String,
+    /// The seed.
+    pub seed: u64,
+    /// The measures, or `None` if the run failed.
+    pub measures: Option<Measures>,
+    /// Why the run failed (e.g. unstable), if it did.
+    pub error: Option<String>,
+    /// The stress-strain curve: (strain, stress in MPa) per row.
+    pub curve: Vec<[f64; 2]>,
+}
+
+impl Record {
+    /// The stress-strain curve as a plot line (strain in 10^-3, MPa).
+    pub fn curve_series(&self, label: String, color: usize) -> figures::Series {
+        figures::Series {
+            label,
+            color,
+            kind: figures::Kind::Line,
+            points: self.curve.iter().map(|p| (p[0] * 1e3, p[1])).collect(),
+        }
+    }
+}
+
+impl Record {
+    /// The record with wall times zeroed (see [`Measures::without_timing`]).
+    pub fn without_timing(&self) -> Self {
+        Record {
+            measures: self.measures.as_ref().map(Measures::without_timing),
+            ..self.clone()
+        }
+    }
+}
