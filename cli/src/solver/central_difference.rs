@@ -47,7 +47,7 @@ pub struct Nodes<'a, T> {
 /// they had before it, saved first. One loop over all the nodes, in
 /// chunks of [`CHUNK`] (in parallel with `parallel`), that the compiler
 /// vectorises, and the few constrained nodes after it.
-pub(crate) fn advance<T: Real>(
+pub fn advance<T: Real>(
     nodes: Nodes<'_, T>,
     constraints: &mut Constraints,
     dt: f64,

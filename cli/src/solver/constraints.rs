@@ -46,7 +46,7 @@ pub fn component(flag: u8, d: usize) -> Component {
 /// v_top`), from the displacements `u` before the step. Free components
 /// are left as the update wrote them.
 #[inline(always)]
-pub(crate) fn constrain(flag: u8, dt: f64, v_top: f64, u: &[f64; 3], v: &mut [f64; 3], un: &mut [f64; 3]) {
+pub fn constrain(flag: u8, dt: f64, v_top: f64, u: &[f64; 3], v: &mut [f64; 3], un: &mut [f64; 3]) {
     if flag == 0 {
         return;
     }
@@ -63,7 +63,7 @@ pub(crate) fn constrain(flag: u8, dt: f64, v_top: f64, u: &[f64; 3], v: &mut [f6
 
 /// The boundary conditions as the node update applies them.
 #[derive(Debug, Clone, PartialEq)]
-pub(crate) struct Constraints {
+pub struct Constraints {
     /// The nodes with a flag, and their flags.
     pub(crate) nodes: Vec<(u32, u8)>,
     /// Their displacements before the update (written by the update of a

@@ -227,7 +227,7 @@ impl<T: Real> Model<T> {
         self.mass.iter().sum()
     }
 
-    /// Boundary-condition flags of every node ([`bc`]).
+    /// Boundary-condition flags of every node ([`super::constraints::bc`]).
     pub fn bc(&self) -> &[u8] {
         &self.bc
     }

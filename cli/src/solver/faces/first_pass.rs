@@ -24,7 +24,7 @@ pub struct PartPass<'a, T> {
     pub links: &'a [FaceLinks],
     /// Its tets' slow-face bits (written).
     pub slow: &'a mut [u8],
-    /// Its blocks' [`Faces::keep_force`].
+    /// Its blocks' [`super::Faces::keep_force`].
     pub keep_force: &'a [bool],
     /// Its nodes' forces (written).
     pub force: &'a mut [[T; 3]],

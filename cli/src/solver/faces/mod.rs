@@ -17,7 +17,7 @@
 //!
 //! Any other element (damaged, near onset) is computed once, by the
 //! tet whose part owns it (the part [`crate::solver`] gives it), with
-//! the kernel's Eqs. (2)-(6) through [`cohesive::forces`]: its six node
+//! the kernel's Eqs. (2)-(6) through [`crate::solver::cohesive::forces`]: its six node
 //! forces go to per-element slots, and a second pass, run only when some
 //! face needed it, adds each side's three to its nodes and refreshes the
 //! faces' fast-path limits. Every node's force is summed in the same
