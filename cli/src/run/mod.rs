@@ -28,6 +28,8 @@ pub use self::loading::{DAMAGE_CHECK, SlowDown};
 pub use self::progress::{Progress, Quiet};
 pub use self::setup::{TimeStep, build_model, drive, scene_mesh, time_step};
 pub use self::stop::StopReason;
+#[cfg(test)]
+pub(crate) use self::summary::fixture::example as summary_example;
 pub use self::summary::{Crack, Summary};
 
 use self::damage::count_damage;

@@ -8,6 +8,7 @@
 
 use hfdem_kernel::Real;
 
+use crate::mesh::{cross, dot};
 use crate::solver::lanes::Arith;
 
 use crate::Error;
@@ -101,22 +102,6 @@ impl TetGeometry<f64> {
             .map(|g| 1.0 / dot(*g, *g).sqrt())
             .fold(f64::INFINITY, f64::min)
     }
-}
-
-/// Cross product.
-#[inline(always)]
-pub fn cross<T: Real>(a: [T; 3], b: [T; 3]) -> [T; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
-/// Dot product.
-#[inline(always)]
-pub fn dot<T: Real>(a: [T; 3], b: [T; 3]) -> T {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
 /// Small-strain tensor (Voigt order xx, yy, zz, yz, xz, xy; engineering

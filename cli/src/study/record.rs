@@ -134,3 +134,38 @@ impl Record {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::run::summary_example;
+
+    /// `runs/paper-case1-s1/result.json` of a one-run mesh study written
+    /// before the rename of `Summary::strength` (curve cut to 3 rows).
+    const OLD_RESULT: &str = r#"{"id": "paper-case1-s1", "group": "case 1", "series": "paper", "seed": 1,
+        "measures": {"tets": 681, "cohesive": 1262, "mean_facet_area": 0.03856648717030981,
+        "strength": 433.6948479722655, "strain_at_peak": 0.00133836832064873, "modulus": 317872.11830916343,
+        "fragments": 2, "failed": 26, "failed_within_30deg_of_z": 10, "dissipated": 0.061690432837358325,
+        "external_work": 0.550791168352811, "max_balance_error": 0.0007272149139267925, "capped_strengths": 0,
+        "dt": 1.2275004775193309e-09, "steps": 9450, "stop": "post_peak_drop", "loop_seconds": 0.490833503,
+        "setup_seconds": 0.03424149, "ns_per_tet_step": 76.27026905655393}, "error": null,
+        "curve": [[1.4730005730231971e-07, 0.7580326165712837], [3.535201375255672e-06, 10.577968741981467],
+        [6.923102693209022e-06, 9.15837612211155]]}"#;
+
+    #[test]
+    fn old_result_json_still_reads() {
+        let r: Record = serde_json::from_str(OLD_RESULT).unwrap();
+        let m = r.measures.unwrap();
+        assert_eq!(
+            (r.id.as_str(), m.strength, m.steps),
+            ("paper-case1-s1", 433.6948479722655, 9450)
+        );
+        assert_eq!(r.curve.len(), 3);
+        // What a study keeps of a summary is still written under the old name.
+        let now = serde_json::to_value(Measures::of(&summary_example())).unwrap();
+        assert_eq!(now["strength"], 421.5);
+        let old: serde_json::Value = serde_json::from_str(OLD_RESULT).unwrap();
+        let keys = |v: &serde_json::Value| v.as_object().unwrap().keys().cloned().collect::<Vec<_>>();
+        assert_eq!(keys(&now), keys(&old["measures"]));
+    }
+}

@@ -21,7 +21,7 @@ pub mod rule;
 
 pub use rule::Rule;
 
-use crate::solver::solid::{cross, dot};
+use crate::mesh::{cross, dot};
 use penalty::Penalty;
 
 /// Integration points per facet (both rules).

@@ -16,8 +16,8 @@
 use hfdem_kernel::{LawParams, Real};
 
 use super::Frame;
+use crate::mesh::dot;
 use crate::solver::lanes::Arith;
-use crate::solver::solid::dot;
 
 /// The penalty stiffnesses of a law (N/mm^3).
 #[derive(Debug, Clone, Copy, PartialEq)]
