@@ -1,0 +1,113 @@
+//! Construction of a [`CohesiveLaw`]: validation of its parameters and the
+//! derived constants that every update uses.
+
+use super::params::{MIN_MODE_RATIO, MIN_SOFTENING, MIN_STRENGTH_FRACTION};
+use super::{CohesiveLaw, Criterion, LawError, LawParams, Softening};
+use crate::real::Real;
+
+impl<T: Real> CohesiveLaw<T> {
+    /// Validates `params`: all values finite and positive, `exponent >= 1`
+    /// (which makes the smallest `delta_c / delta_m^0` over all mode mixes
+    /// that of pure mode I or pure shear), and no snap-back at the
+    /// reference strengths.
+    pub fn new(params: LawParams<T>, softening: Softening) -> Result<Self, LawError> {
+        let positive = |x: T| x.is_finite() && x > T::ZERO;
+        let checks = [
+            (params.normal_stiffness, LawError::NormalStiffness),
+            (params.shear_stiffness, LawError::ShearStiffness),
+            (params.normal_strength, LawError::NormalStrength),
+            (params.shear_strength, LawError::ShearStrength),
+            (params.normal_toughness, LawError::NormalToughness),
+            (params.shear_toughness, LawError::ShearToughness),
+        ];
+        for (value, error) in checks {
+            if !positive(value) {
+                return Err(error);
+            }
+        }
+        if !(params.exponent.is_finite() && params.exponent >= T::ONE) {
+            return Err(LawError::Exponent);
+        }
+        let criterion = if params.exponent == T::ONE {
+            Criterion::Linear
+        } else if params.exponent == T::ONE + T::ONE {
+            Criterion::Quadratic
+        } else {
+            Criterion::Power(params.exponent)
+        };
+        let ratio = params.shear_to_normal_strength();
+        let margin = T::ONE + T::from_f64(MIN_SOFTENING);
+        let two = T::ONE + T::ONE;
+        // Why the two pure modes suffice (gamma >= 1): with x = beta^2,
+        // delta_c/delta_m^0 = 2 (ds0^2 + x d10^2) / (d10^2 ds0^2 N(x)),
+        // N(x) = ((K1/G1c)^g + (x K2/Gsc)^g)^(1/g) <= K1/G1c + x K2/Gsc
+        // (Minkowski, g >= 1). The bound is a ratio of two linear
+        // functions of x, hence monotone, and equals the exact ratio at
+        // x = 0 and x -> infinity: the ratio is never below the smaller
+        // of its pure mode I and pure shear values.
+        // Mode I: delta_c/delta_1^0 = 2 G1c K1 / s^2 >= 1 + margin.
+        let limit_normal = (two * params.normal_toughness * params.normal_stiffness / margin).sqrt();
+        // Shear: 2 Gsc K2 / (s ratio)^2 >= 1 + margin.
+        let limit_shear = (two * params.shear_toughness * params.shear_stiffness / margin).sqrt() / ratio;
+        let strength_limit = limit_normal.min(limit_shear);
+        let normal = |x: T| x.is_finite() && x.to_f64().abs() >= f64::from(f32::MIN_POSITIVE);
+        let inv_k1 = T::ONE / params.normal_stiffness;
+        let shear_onset_per_strength = ratio / params.shear_stiffness;
+        let k1_over_g1 = params.normal_stiffness / params.normal_toughness;
+        let k2_over_gs = params.shear_stiffness / params.shear_toughness;
+        let mode_ratio = (shear_onset_per_strength / inv_k1).to_f64();
+        let min_strength = strength_limit * T::from_f64(MIN_STRENGTH_FRACTION);
+        let derived = [
+            inv_k1,
+            shear_onset_per_strength,
+            k1_over_g1,
+            k2_over_gs,
+            strength_limit,
+        ];
+        if !derived.iter().all(|x| normal(*x))
+            || !(MIN_MODE_RATIO..=1.0 / MIN_MODE_RATIO).contains(&mode_ratio)
+            || !normal(min_strength * inv_k1)
+            || !normal(min_strength * shear_onset_per_strength)
+        {
+            return Err(LawError::Range);
+        }
+        if params.normal_strength > strength_limit {
+            return Err(LawError::SnapBack);
+        }
+        Ok(CohesiveLaw {
+            params,
+            softening,
+            criterion,
+            inv_k1,
+            shear_onset_per_strength,
+            k1_over_g1,
+            k2_over_gs,
+            strength_limit,
+            min_strength,
+        })
+    }
+
+    /// The parameters the law was built from.
+    pub fn params(&self) -> LawParams<T> {
+        self.params
+    }
+
+    /// The softening branch in use.
+    pub fn softening(&self) -> Softening {
+        self.softening
+    }
+
+    /// The largest admissible facet normal strength (MPa): above it the
+    /// facet's final opening would not exceed its onset opening by
+    /// [`MIN_SOFTENING`] in pure mode I or pure shear (a snap-back law).
+    pub fn strength_limit(&self) -> T {
+        self.strength_limit
+    }
+
+    /// True if `strength` lies in `[MIN_STRENGTH_FRACTION, 1] x`
+    /// [`Self::strength_limit`] (so NaN is not admitted).
+    #[inline]
+    pub fn admits(&self, strength: T) -> bool {
+        strength >= self.min_strength && strength <= self.strength_limit
+    }
+}
