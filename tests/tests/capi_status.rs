@@ -1,4 +1,4 @@
-//! Goal: the documented statuses of the C ABI (kernel/src/ffi.rs) for bad
+//! Goal: the documented statuses of the C ABI (kernel/src/ffi/) for bad
 //! input: null pointers, `nblock = 0`, wrong property counts, NaN and
 //! other rejected properties, uninitialised or tampered laws, overflowing
 //! strides, misaligned arrays, truncated messages; and the values of the
