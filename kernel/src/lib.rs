@@ -5,6 +5,10 @@
 //!   paper (Zhou et al., Modelling 4(1) 2023), energy-consistent linear
 //!   softening by default, mixed-mode onset (Eqs. 3-4) and Camanho-Davila
 //!   energy criterion (Eq. 5).
+//! - [`ExtrinsicLaw`]: the extrinsic law of docs/theory.md#extrinsic-law
+//!   for facets inserted when their traction reaches their strength:
+//!   no elastic branch, Camacho-Ortiz effective opening, power-law mixed
+//!   toughness, and the matching insertion criterion.
 //! - [`integrate_block`]: the batch entry point over `nblock` points.
 //! - [`Weibull`]: facet strengths of Eq. (8), sampled by inverse transform
 //!   from any `rand_core` generator or from per-facet positions of a seeded
@@ -32,6 +36,7 @@
 extern crate std;
 
 pub mod block;
+pub mod extrinsic;
 #[cfg(feature = "capi")]
 pub mod ffi;
 pub mod law;
@@ -41,6 +46,7 @@ pub mod strength;
 pub use block::{
     BlockError, BlockInput, BlockOutput, BlockReport, integrate_block, integrate_block_in_place,
 };
+pub use extrinsic::ExtrinsicLaw;
 pub use law::{
     CohesiveLaw, CohesiveState, LawError, LawParams, MIN_MODE_RATIO, MIN_SOFTENING, MIN_STRENGTH_FRACTION,
     Opening, PointStatus, Softening, Traction, Update,

@@ -9,8 +9,8 @@
 //! infinities, subnormals, huge values) to probe the validation.
 
 use hfdem_kernel::{
-    BlockInput, BlockOutput, CohesiveLaw, CohesiveState, LawParams, Opening, Softening, StrengthError,
-    Traction, Weibull, WeibullParams, integrate_block,
+    BlockInput, BlockOutput, CohesiveLaw, CohesiveState, ExtrinsicLaw, LawParams, Opening, PointStatus,
+    Softening, StrengthError, Traction, Weibull, WeibullParams, integrate_block,
 };
 
 /// Largest history length decoded from one input.
@@ -212,6 +212,126 @@ pub fn damage_monotone(data: &[u8]) {
             if strengths[i] > limit {
                 assert_eq!(n, o);
             }
+        }
+        old = new;
+    }
+}
+
+/// Relative slack of the bounds checked by [`extrinsic_law`].
+const SLACK: f64 = 1e-9;
+
+/// The largest mixed toughness of the extrinsic law, `max_f G(f) =
+/// (G1c^q + Gsc^q)^(1/q)`, `1/gamma + 1/q = 1` (docs/theory.md#extrinsic-law),
+/// computed here independently of the kernel.
+pub fn extrinsic_max_toughness(p: &LawParams<f64>) -> f64 {
+    let (a, b) = (p.normal_toughness, p.shear_toughness);
+    if p.exponent == 1.0 {
+        return a.max(b);
+    }
+    let q = p.exponent / (p.exponent - 1.0);
+    let big = a.max(b);
+    big * ((a / big).powf(q) + (b / big).powf(q)).powf(1.0 / q)
+}
+
+/// Fuzz invariant `extrinsic_law`: arbitrary law parameters, facet
+/// strengths (one of them possibly a raw bit pattern) and opening
+/// histories through [`ExtrinsicLaw::update`]. A law is either rejected by
+/// `new` or, for every step and point: a non-finite opening or an
+/// inadmissible strength keeps the state and returns zero traction; damage
+/// stays in [0, 1] and never decreases; the dissipated energy and the
+/// largest opening never decrease and the dissipation stays below
+/// `max_f G(f)`; no state, traction or energy is NaN; the cohesive
+/// traction is bounded (normal in [0, s], each shear component and the
+/// shear magnitude by `beta s`, effective traction by `s`, all to
+/// `SLACK`) and, on the envelope, has effective traction `s (1 - D)`;
+/// the normal traction in compression is the contact `K1 d_n`. Panics
+/// (which the fuzzer reports) if an invariant breaks.
+pub fn extrinsic_law(data: &[u8]) {
+    let mut b = Bytes::new(data);
+    let (params, _) = law_params(&mut b);
+    let Ok(law) = ExtrinsicLaw::new(params) else {
+        return;
+    };
+    let raw_strength = b.u8() & 0x80 != 0;
+    let raw = b.raw_f64();
+    let scale = 2.0 * params.normal_toughness / params.normal_strength;
+    let (fractions, steps) = history(&mut b, scale);
+    let mut strengths = fractions.map(|f| f * params.normal_strength);
+    if raw_strength {
+        strengths[0] = raw;
+    }
+    let g_max = extrinsic_max_toughness(&params);
+    let beta = law.beta();
+    let k1 = params.normal_stiffness;
+    let mut old = [CohesiveState::default(); POINTS];
+    for step in &steps.items[..steps.len] {
+        let mut new = old;
+        for i in 0..POINTS {
+            let (s, o, d) = (strengths[i], &old[i], &step[i]);
+            let up = law.update(s, o, d);
+            new[i] = up.state;
+            let (n, t) = (&up.state, &up.traction);
+            let finite = d.normal.is_finite() && d.shear1.is_finite() && d.shear2.is_finite();
+            let admitted = s.is_finite() && s > 0.0;
+            let expected = match (finite, admitted) {
+                (false, _) => PointStatus::NonFinite,
+                (true, false) => PointStatus::InvalidStrength,
+                (true, true) => PointStatus::Ok,
+            };
+            assert_eq!(up.status, expected, "status for s = {s}, {d:?}");
+            if expected != PointStatus::Ok {
+                assert_eq!((n, t), (o, &Traction::default()), "rejected point changed");
+                continue;
+            }
+            assert!(
+                !n.damage.is_nan() && !n.dissipated.is_nan() && !n.max_opening.is_nan(),
+                "NaN state {n:?}"
+            );
+            assert!(n.damage >= o.damage, "damage decreased {o:?} -> {n:?}");
+            assert!((0.0..=1.0).contains(&n.damage), "damage out of [0, 1]: {n:?}");
+            assert!(
+                n.dissipated >= o.dissipated,
+                "dissipation decreased {o:?} -> {n:?}"
+            );
+            assert!(
+                n.dissipated <= g_max * (1.0 + SLACK),
+                "dissipated {} > max G(f) = {g_max}",
+                n.dissipated
+            );
+            assert!(
+                n.max_opening >= o.max_opening,
+                "largest opening decreased {o:?} -> {n:?}"
+            );
+            assert!(
+                t.shear1.is_finite() && t.shear2.is_finite(),
+                "shear traction {t:?}"
+            );
+            let shear_bound = beta * s * (1.0 + SLACK);
+            let shear = t.shear1.hypot(t.shear2);
+            assert!(shear <= shear_bound, "shear {t:?} above beta s = {}", beta * s);
+            let cohesive = if d.normal > 0.0 {
+                assert!(
+                    t.normal.is_finite() && t.normal >= 0.0 && t.normal <= s * (1.0 + SLACK),
+                    "normal traction {t:?} for s = {s}"
+                );
+                *t
+            } else {
+                assert_eq!(t.normal, k1 * d.normal, "contact traction {t:?} at {d:?}");
+                Traction { normal: 0.0, ..*t }
+            };
+            let t_eff = law.effective_traction(&cohesive);
+            assert!(t_eff <= s * (1.0 + SLACK), "effective traction {t_eff} > s = {s}");
+            let d_eff = law.effective_opening(d);
+            if d_eff > 0.0 && d_eff == n.max_opening && n.damage < 1.0 {
+                let envelope = s * (1.0 - n.damage);
+                assert!(
+                    (t_eff - envelope).abs() <= SLACK * s,
+                    "off the envelope: {t_eff} vs s (1 - D) = {envelope}"
+                );
+            }
+            let energy = law.recoverable_energy(s, n, d);
+            assert!(energy >= 0.0, "recoverable energy {energy}");
+            let _ = law.inserts(s, t);
         }
         old = new;
     }

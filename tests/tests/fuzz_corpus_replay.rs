@@ -35,3 +35,8 @@ fn damage_monotone_corpus_replays() {
 fn sampler_corpus_replays() {
     replay("sampler", hfdem_tests::invariants::sampler);
 }
+
+#[test]
+fn extrinsic_law_corpus_replays() {
+    replay("extrinsic_law", hfdem_tests::invariants::extrinsic_law);
+}
