@@ -5,7 +5,7 @@
 //! Setup: laws with K1 in [1e8, 1e9] N/mm^3 (the contact penalty), K2 in
 //! [1e8, 1e9], sigma_0 in [50, 1000] MPa, tau_0/sigma_0 in [0.3, 3],
 //! G1c and Gsc in [0.005, 1] N/mm, gamma in [1, 4] (laws that
-//! `ExtrinsicLaw::new` rejects are skipped); facet strengths in
+//! `ExtrinsicLaw::new` rejects, fewer than one in a hundred, are skipped); facet strengths in
 //! [0.2, 2] x sigma_0. Proportional paths: any direction (closing ones
 //! included), 1 to 2000 equal steps to 1.01 to 3 times the final opening.
 //! Histories: up to 60 random openings within +-1.5 x the largest final
@@ -14,9 +14,11 @@
 //! independently of the kernel) to 1e-9 relative and ends failed; along
 //! histories damage never decreases and stays in [0, 1], the dissipation
 //! never decreases and stays below max_f G(f), the cohesive normal
-//! traction lies in [0, s] and the shear in [0, beta s] (to 1e-9).
+//! traction lies in [0, s] and the shear in [0, beta s] (to 1e-9), the
+//! normal traction in compression is the contact K1 d_n, and on the
+//! envelope (d_eff = d_max) the effective traction is s (1 - D).
 
-use hfdem_kernel::{CohesiveState, ExtrinsicLaw, LawParams, Opening, PointStatus};
+use hfdem_kernel::{CohesiveState, ExtrinsicLaw, LawParams, Opening, PointStatus, Traction};
 use hfdem_tests::invariants::extrinsic_max_toughness;
 use proptest::prelude::*;
 
@@ -57,7 +59,8 @@ proptest! {
         steps in 1usize..2000,
         overshoot in 1.01f64..3.0,
     ) {
-        let Some(law) = law else { return Ok(()) };
+        prop_assume!(law.is_some());
+        let law = law.unwrap();
         let p = law.params();
         let u = [polar.cos(), polar.sin() * azimuth.cos(), polar.sin() * azimuth.sin()];
         let at = |d: f64| Opening { normal: d * u[0], shear1: d * u[1], shear2: d * u[2] };
@@ -86,7 +89,8 @@ proptest! {
         (law, s) in law_strategy(),
         points in prop::collection::vec((-1.5f64..1.5, -1.5f64..1.5, -1.5f64..1.5), 1..60),
     ) {
-        let Some(law) = law else { return Ok(()) };
+        prop_assume!(law.is_some());
+        let law = law.unwrap();
         let p = law.params();
         let beta = law.beta();
         let g_max = extrinsic_max_toughness(&p);
@@ -107,6 +111,13 @@ proptest! {
             }
             let shear = t.shear1.hypot(t.shear2);
             prop_assert!(shear <= beta * s * (1.0 + 1e-9), "shear {shear} > beta s = {}", beta * s);
+            // On the envelope the cohesive part has effective traction s (1 - D).
+            let d_eff = law.effective_opening(&o);
+            if d_eff > 0.0 && d_eff == n.max_opening && n.damage < 1.0 {
+                let cohesive = Traction { normal: t.normal.max(0.0), ..t };
+                let t_eff = law.effective_traction(&cohesive);
+                prop_assert!((t_eff - s * (1.0 - n.damage)).abs() <= 1e-9 * s, "{t_eff} off the envelope");
+            }
             st = n;
         }
     }
