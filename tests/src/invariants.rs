@@ -9,8 +9,8 @@
 //! infinities, subnormals, huge values) to probe the validation.
 
 use hfdem_kernel::{
-    BlockInput, BlockOutput, CohesiveLaw, CohesiveState, ExtrinsicLaw, LawParams, Opening, PointStatus,
-    Softening, StrengthError, Traction, Weibull, WeibullParams, integrate_block,
+    BlockInput, BlockOutput, CohesiveLaw, CohesiveState, ExtrinsicLaw, LawParams, MIN_STRENGTH_FRACTION,
+    Opening, PointStatus, Softening, StrengthError, Traction, Weibull, WeibullParams, integrate_block,
 };
 
 /// Largest history length decoded from one input.
@@ -272,7 +272,7 @@ pub fn extrinsic_law(data: &[u8]) {
             new[i] = up.state;
             let (n, t) = (&up.state, &up.traction);
             let finite = d.normal.is_finite() && d.shear1.is_finite() && d.shear2.is_finite();
-            let admitted = s.is_finite() && s > 0.0;
+            let admitted = s.is_finite() && s >= MIN_STRENGTH_FRACTION * params.normal_strength;
             let expected = match (finite, admitted) {
                 (false, _) => PointStatus::NonFinite,
                 (true, false) => PointStatus::InvalidStrength,

@@ -30,7 +30,9 @@ mod update;
 #[cfg(test)]
 mod tests;
 
-use crate::law::{CohesiveLaw, LawError, LawParams, MIN_MODE_RATIO, Opening, Softening};
+use crate::law::{
+    CohesiveLaw, LawError, LawParams, MIN_MODE_RATIO, MIN_STRENGTH_FRACTION, Opening, Softening,
+};
 use crate::real::Real;
 
 /// A validated extrinsic cohesive law (docs/theory.md#extrinsic-law).
@@ -59,6 +61,8 @@ pub struct ExtrinsicLaw<T> {
     inv_gs: T,
     /// max over f of G(f): ||(G1c, Gsc)||_q, q = gamma/(gamma - 1).
     max_toughness: T,
+    /// The smallest admissible facet strength (MPa).
+    min_strength: T,
 }
 
 /// `||(a, b)||_p = (a^p + b^p)^(1/p)` for `a, b >= 0`, not both zero,
@@ -111,7 +115,11 @@ impl<T: Real> ExtrinsicLaw<T> {
         let inv_g1 = T::ONE / params.normal_toughness;
         let inv_gs = T::ONE / params.shear_toughness;
         let normal = |x: T| x.is_finite() && x.to_f64().abs() >= f64::from(f32::MIN_POSITIVE);
-        if ![inv_g1, inv_gs, max_toughness].iter().all(|x| normal(*x)) {
+        let min_strength = params.normal_strength * T::from_f64(MIN_STRENGTH_FRACTION);
+        if ![inv_g1, inv_gs, max_toughness, min_strength]
+            .iter()
+            .all(|x| normal(*x))
+        {
             return Err(LawError::Range);
         }
         Ok(ExtrinsicLaw {
@@ -121,6 +129,7 @@ impl<T: Real> ExtrinsicLaw<T> {
             inv_g1,
             inv_gs,
             max_toughness,
+            min_strength,
         })
     }
 
@@ -135,11 +144,14 @@ impl<T: Real> ExtrinsicLaw<T> {
         self.beta
     }
 
-    /// True if `strength` (MPa) is finite and positive; the update and the
+    /// True if `strength` (MPa) is finite and at least
+    /// [`MIN_STRENGTH_FRACTION`] of the reference `normal_strength` (a
+    /// normal float: tractions and energies of smaller, subnormal strengths
+    /// would carry only a few significant bits); the update and the
     /// insertion criterion reject any other.
     #[inline]
     pub fn admits(&self, strength: T) -> bool {
-        strength.is_finite() && strength > T::ZERO
+        strength.is_finite() && strength >= self.min_strength
     }
 
     /// Scaled parts of the effective opening of `opening`: the largest

@@ -65,10 +65,21 @@ impl<T: Real> ExtrinsicLaw<T> {
         }
         let mut traction = Traction::default();
         if d_max > T::ZERO && state.damage < T::ONE {
-            // k <d_n> = s (1 - D) rn big/d_max, k beta^2 d_i likewise;
-            // big/d_max <= 1/r_eff, so no factor overflows.
+            // k <d_n> = s (1 - D) r_n q with q = big/d_max =
+            // (d_eff/d_max)/r_eff, k beta^2 d_i likewise. The ratio is
+            // taken of the two stored values (<= 1, exactly 1 on the
+            // envelope), not from `big`: for subnormal openings `d_eff`
+            // carries only a few significant bits, and `big/d_max` would
+            // put the traction off the envelope by that much (seen at
+            // d ~ 1e-318, 1.3e-6 above s). q <= 1/r_eff, so no factor
+            // overflows.
             let keep = strength * (T::ONE - state.damage);
-            let q = big / d_max;
+            // (A closed, unsheared facet, d_eff = 0, carries nothing.)
+            let q = if d_eff > T::ZERO {
+                (d_eff / d_max) / r_eff
+            } else {
+                T::ZERO
+            };
             traction.normal = keep * (r[0] * q);
             traction.shear1 = keep * (self.beta2 * r[1] * q);
             traction.shear2 = keep * (self.beta2 * r[2] * q);
