@@ -191,20 +191,7 @@ pub fn damage_monotone(data: &[u8]) {
         assert_eq!(report.ok + report.non_finite + report.invalid_strength, POINTS);
         for i in 0..POINTS {
             let (o, n, t) = (&old[i], &new[i], &traction[i]);
-            assert!(
-                !n.damage.is_nan() && !n.dissipated.is_nan() && !n.max_opening.is_nan(),
-                "NaN state {n:?}"
-            );
-            assert!(n.damage >= o.damage, "damage decreased {o:?} -> {n:?}");
-            assert!((0.0..=1.0).contains(&n.damage), "damage out of [0, 1]: {n:?}");
-            assert!(
-                n.dissipated >= o.dissipated,
-                "dissipation decreased {o:?} -> {n:?}"
-            );
-            assert!(
-                n.max_opening >= o.max_opening,
-                "largest opening decreased {o:?} -> {n:?}"
-            );
+            check_history(o, n);
             assert!(
                 !t.normal.is_nan() && !t.shear1.is_nan() && !t.shear2.is_nan(),
                 "NaN traction {t:?}"
@@ -283,24 +270,11 @@ pub fn extrinsic_law(data: &[u8]) {
                 assert_eq!((n, t), (o, &Traction::default()), "rejected point changed");
                 continue;
             }
-            assert!(
-                !n.damage.is_nan() && !n.dissipated.is_nan() && !n.max_opening.is_nan(),
-                "NaN state {n:?}"
-            );
-            assert!(n.damage >= o.damage, "damage decreased {o:?} -> {n:?}");
-            assert!((0.0..=1.0).contains(&n.damage), "damage out of [0, 1]: {n:?}");
-            assert!(
-                n.dissipated >= o.dissipated,
-                "dissipation decreased {o:?} -> {n:?}"
-            );
+            check_history(o, n);
             assert!(
                 n.dissipated <= g_max * (1.0 + SLACK),
                 "dissipated {} > max G(f) = {g_max}",
                 n.dissipated
-            );
-            assert!(
-                n.max_opening >= o.max_opening,
-                "largest opening decreased {o:?} -> {n:?}"
             );
             assert!(
                 t.shear1.is_finite() && t.shear2.is_finite(),
@@ -335,6 +309,26 @@ pub fn extrinsic_law(data: &[u8]) {
         }
         old = new;
     }
+}
+
+/// The state of a point from `o` to `n` is a history: no NaN, damage in
+/// [0, 1] and never decreasing, dissipated energy and largest opening never
+/// decreasing.
+fn check_history(o: &CohesiveState<f64>, n: &CohesiveState<f64>) {
+    assert!(
+        !n.damage.is_nan() && !n.dissipated.is_nan() && !n.max_opening.is_nan(),
+        "NaN state {n:?}"
+    );
+    assert!(n.damage >= o.damage, "damage decreased {o:?} -> {n:?}");
+    assert!((0.0..=1.0).contains(&n.damage), "damage out of [0, 1]: {n:?}");
+    assert!(
+        n.dissipated >= o.dissipated,
+        "dissipation decreased {o:?} -> {n:?}"
+    );
+    assert!(
+        n.max_opening >= o.max_opening,
+        "largest opening decreased {o:?} -> {n:?}"
+    );
 }
 
 /// Fuzz invariant `sampler`: arbitrary Weibull parameters, areas and random

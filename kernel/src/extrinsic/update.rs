@@ -30,20 +30,8 @@ impl<T: Real> ExtrinsicLaw<T> {
     /// and are reported in `status`.
     #[inline]
     pub fn update(&self, strength: T, old: &CohesiveState<T>, opening: &Opening<T>) -> Update<T> {
-        let finite = opening.normal.is_finite() && opening.shear1.is_finite() && opening.shear2.is_finite();
-        if !finite {
-            return Update {
-                traction: Traction::default(),
-                state: *old,
-                status: PointStatus::NonFinite,
-            };
-        }
-        if !self.admits(strength) {
-            return Update {
-                traction: Traction::default(),
-                state: *old,
-                status: PointStatus::InvalidStrength,
-            };
+        if let Some(rejected) = Update::rejected(old, opening, self.admits(strength)) {
+            return rejected;
         }
         let (big, r, r_eff) = self.scaled(opening);
         let d_eff = big * r_eff;

@@ -76,3 +76,26 @@ pub struct Update<T> {
     /// Whether the point was integrated.
     pub status: PointStatus,
 }
+
+impl<T: Real> Update<T> {
+    /// The input check both laws make before integrating a point: a
+    /// non-finite opening, then a strength the law does not admit
+    /// (`admitted`), leave `old` unchanged with zero traction and the
+    /// status saying why; `None` for valid input.
+    #[inline(always)]
+    pub(crate) fn rejected(old: &CohesiveState<T>, opening: &Opening<T>, admitted: bool) -> Option<Self> {
+        let finite = opening.normal.is_finite() && opening.shear1.is_finite() && opening.shear2.is_finite();
+        let status = if !finite {
+            PointStatus::NonFinite
+        } else if !admitted {
+            PointStatus::InvalidStrength
+        } else {
+            return None;
+        };
+        Some(Update {
+            traction: Traction::default(),
+            state: *old,
+            status,
+        })
+    }
+}

@@ -62,20 +62,8 @@ impl<T: Real> CohesiveLaw<T> {
                 status: PointStatus::Ok,
             };
         }
-        let finite = opening.normal.is_finite() && opening.shear1.is_finite() && opening.shear2.is_finite();
-        if !finite {
-            return Update {
-                traction: Traction::default(),
-                state: *old,
-                status: PointStatus::NonFinite,
-            };
-        }
-        if !self.admits(strength) {
-            return Update {
-                traction: Traction::default(),
-                state: *old,
-                status: PointStatus::InvalidStrength,
-            };
+        if let Some(rejected) = Update::rejected(old, opening, self.admits(strength)) {
+            return rejected;
         }
         let (n, m, de) = Self::direction(opening);
         let dmax = old.max_opening.max(de);
