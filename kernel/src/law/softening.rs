@@ -29,10 +29,13 @@ impl<T: Real> CohesiveLaw<T> {
         } else if dmax >= dc {
             T::ONE
         } else {
-            match self.softening {
+            // Below 1 for dmax < dc, but rounding can give 1 + 1 ulp
+            // (found by the fuzzer): capped.
+            let d = match self.softening {
                 Softening::Linear => dc * (dmax - dm0) / (dmax * (dc - dm0)),
                 Softening::PrintedEq2 => (dmax - dm0) / (dc - dm0),
-            }
+            };
+            d.min(T::ONE)
         }
     }
 
