@@ -145,6 +145,19 @@ impl CohesiveMesh {
 /// non-manifold facets.
 pub fn insert(mesh: &TetMesh, region: &Region) -> Result<CohesiveMesh, Error> {
     region.check()?;
+    insert_where(mesh, |_, centroid| region.contains(centroid))
+}
+
+/// [`insert`] on the interior facets that `pick` selects: it is called
+/// once per interior facet, in the order of [`TetMesh::facets`] (which is
+/// the order of the cohesive elements, by tet A and face of A), with the
+/// facet's index in that order and its centroid. Extrinsic insertion
+/// ([`crate::solver::extrinsic`]) rebuilds the split mesh this way each
+/// time facets crack.
+pub fn insert_where(
+    mesh: &TetMesh,
+    mut pick: impl FnMut(usize, [f64; 3]) -> bool,
+) -> Result<CohesiveMesh, Error> {
     if mesh.tags.len() != mesh.tets.len() {
         return Err(Error::Mesh {
             element: "mesh".into(),
@@ -169,9 +182,9 @@ pub fn insert(mesh: &TetMesh, region: &Region) -> Result<CohesiveMesh, Error> {
     // Which interior facets get a cohesive element; join corners across the others.
     let mut uf = DisjointSets::new(4 * n_tet);
     let mut inserted = Vec::new();
-    for &(a, b) in &facets.interior {
+    for (i, &(a, b)) in facets.interior.iter().enumerate() {
         let fa = mesh.face_nodes(a);
-        if region.contains(centroid(fa)) {
+        if pick(i, centroid(fa)) {
             inserted.push((a, b));
             continue;
         }

@@ -20,7 +20,7 @@ pub fn explicit_loop<T: Real>(
     observers: &mut [&mut dyn Observer<T>],
 ) -> Result<StopReason, Error> {
     let stop = loop {
-        let view = stepper.step(model, |state| needs(state, criteria, observers));
+        let view = stepper.step(model, |state| needs(state, criteria, observers))?;
         monitor::stability(view.state)?;
         for observer in observers.iter_mut() {
             observer.observe(&view)?;

@@ -7,6 +7,7 @@
 //! the crack and fragment statistics (`fracture.rs`) and the progress
 //! report (`progress.rs`). What the run reports is in [`Summary`].
 
+mod cracking;
 mod damage;
 mod explicit_loop;
 mod fracture;
@@ -26,12 +27,15 @@ use hfdem_kernel::Real;
 
 pub use self::loading::{DAMAGE_CHECK, SlowDown};
 pub use self::progress::{Progress, Quiet};
-pub use self::setup::{TimeStep, build_model, drive, scene_mesh, time_step};
+pub use self::setup::{
+    FacetStrengths, TimeStep, build_extrinsic, build_model, drive, facet_strengths, scene_mesh, time_step,
+};
 pub use self::stop::StopReason;
 #[cfg(test)]
 pub(crate) use self::summary::fixture::example as summary_example;
 pub use self::summary::{Crack, Summary};
 
+use self::cracking::Cracking;
 use self::damage::count_damage;
 use self::explicit_loop::explicit_loop;
 use self::fracture::FractureStats;
@@ -47,7 +51,7 @@ use self::summary::write_outputs;
 use crate::Error;
 use crate::insertion::insert;
 use crate::output::{self, Row};
-use crate::scene::{Precision, Scene};
+use crate::scene::{Insertion, Precision, Scene};
 use crate::solver::Model;
 
 /// What a finished run hands back.
@@ -67,13 +71,23 @@ pub fn run(scene: &Scene, progress: &mut dyn Progress, write: bool) -> Result<Ru
     let started = std::time::Instant::now();
     let mesh = scene_mesh(scene)?;
     let cmesh = insert(&mesh, &scene.cohesive.region)?;
-    let (model, facet_strength_range, capped) = build_model(scene, &cmesh)?;
+    let (extrinsic, model, facet_strength_range, capped) = match scene.cohesive.insertion {
+        Insertion::Intrinsic => {
+            let (model, range, capped) = build_model(scene, &cmesh)?;
+            (None, model, range, capped)
+        }
+        Insertion::Extrinsic => {
+            let (x, model, range, capped) = build_extrinsic(scene, &mesh, &cmesh)?;
+            (Some(x), model, range, capped)
+        }
+    };
     let setup = Setup {
         started,
         time_step: time_step(scene, &model),
         cmesh,
         facet_strength_range,
         capped,
+        extrinsic,
     };
     match scene.precision {
         Precision::F64 => simulate(scene, model, setup, progress, write),
@@ -96,6 +110,7 @@ fn simulate<T: Real>(
         facet_strength_range,
         capped,
         time_step: ts,
+        extrinsic,
     } = setup;
     let [lx, ly, lz] = model.size;
     let area = lx * ly;
@@ -111,7 +126,8 @@ fn simulate<T: Real>(
     let criteria = StopCriteria::new(&scene.loading, &cmesh, area);
     let loading = Loading::new(drive(scene, &model), lz);
     let sample_strain = onset_strain / out.rows_per_onset_strain as f64;
-    let mut stepper = Stepper::start(&mut model, loading, ts.dt, sample_strain);
+    let cracking = extrinsic.map(|x| Cracking::new(x, scene.time.safety));
+    let mut stepper = Stepper::start(&mut model, loading, ts.dt, sample_strain, cracking);
     let stop = {
         let mut observers: Vec<&mut dyn Observer<T>> = vec![&mut record];
         if let Some(s) = snapshots.as_mut() {
@@ -168,6 +184,8 @@ fn simulate<T: Real>(
         threads: model.threads_used(),
         precision: scene.precision,
         memory_bytes: model.memory_bytes(),
+        insertion: stepper.insertion(),
+        final_dt: stepper.insertion().map(|_| stepper.dt()),
     };
     if write {
         write_outputs(&out.dir, scene, &rows, &summary, &snapshots)?;

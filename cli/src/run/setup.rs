@@ -12,6 +12,7 @@ use crate::gmsh::read_msh;
 use crate::insertion::CohesiveMesh;
 use crate::mesh::{BoxMethod, BoxSpec, TetMesh, box_mesh, paper_case};
 use crate::scene::{Scene, StepRule};
+use crate::solver::extrinsic::{Extrinsic, ExtrinsicSpec};
 use crate::solver::{Model, ModelSpec};
 use crate::strength::assign_strengths;
 
@@ -45,6 +46,8 @@ pub struct Setup {
     pub capped: usize,
     /// The time step (estimated on the f64 model).
     pub time_step: TimeStep,
+    /// Extrinsic insertion, if the scene asks for it.
+    pub extrinsic: Option<Extrinsic>,
 }
 
 /// Builds the tet mesh a scene asks for.
@@ -91,6 +94,34 @@ pub fn drive<T: Real>(scene: &Scene, model: &Model<T>) -> Drive {
 /// The model of a scene's cohesive mesh, with the smallest and largest
 /// sampled facet strengths and the number capped to the law's limit.
 pub fn build_model(scene: &Scene, cmesh: &CohesiveMesh) -> Result<(Model, [f64; 2], usize), Error> {
+    let (law, strengths) = facet_strengths(scene, cmesh)?;
+    let spec = ModelSpec {
+        elastic: scene.elastic(),
+        law,
+        strength: &strengths.strength,
+        integration: scene.cohesive.integration.into(),
+    };
+    Ok((Model::new(cmesh, spec)?, strengths.range, strengths.capped))
+}
+
+/// The Eq. (8) strengths of a cohesive mesh's facets, capped to the law's
+/// admissible range.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FacetStrengths {
+    /// Normal strength of each facet (MPa), capped.
+    pub strength: Vec<f64>,
+    /// Smallest and largest sampled strength (MPa), before capping.
+    pub range: [f64; 2],
+    /// Strengths capped.
+    pub capped: usize,
+}
+
+/// The scene's law and the Eq. (8) strengths of `cmesh`'s facets: the same
+/// for intrinsic and extrinsic insertion with the same seed.
+pub fn facet_strengths(
+    scene: &Scene,
+    cmesh: &CohesiveMesh,
+) -> Result<(CohesiveLaw<f64>, FacetStrengths), Error> {
     let law = CohesiveLaw::new(scene.cohesive.params(), scene.cohesive.softening())?;
     let weibull = Weibull::new(scene.weibull.params())?;
     let mut strength = assign_strengths(cmesh, &weibull, scene.seed)?;
@@ -106,13 +137,36 @@ pub fn build_model(scene: &Scene, cmesh: &CohesiveMesh) -> Result<(Model, [f64; 
             capped += 1;
         }
     }
-    let spec = ModelSpec {
+    Ok((
+        law,
+        FacetStrengths {
+            strength,
+            range,
+            capped,
+        },
+    ))
+}
+
+/// The extrinsic insertion of a scene (docs/theory.md#extrinsic-insertion)
+/// and the conforming model it starts from, with the smallest and largest
+/// sampled facet strengths and the number capped. `candidates` is the
+/// cohesive mesh of the scene's region (its elements are the facets that
+/// may crack).
+pub fn build_extrinsic(
+    scene: &Scene,
+    mesh: &TetMesh,
+    candidates: &CohesiveMesh,
+) -> Result<(Extrinsic, Model, [f64; 2], usize), Error> {
+    let (law, strengths) = facet_strengths(scene, candidates)?;
+    let spec = ExtrinsicSpec {
         elastic: scene.elastic(),
         law,
-        strength: &strength,
+        strength: &strengths.strength,
         integration: scene.cohesive.integration.into(),
+        region: scene.cohesive.region,
     };
-    Ok((Model::new(cmesh, spec)?, range, capped))
+    let (x, model) = Extrinsic::start(mesh, candidates, spec)?;
+    Ok((x, model, strengths.range, strengths.capped))
 }
 
 /// Chooses the time step (see [`TimeStep`]).

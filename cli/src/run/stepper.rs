@@ -7,10 +7,13 @@ use std::time::Instant;
 
 use hfdem_kernel::Real;
 
+use super::cracking::Cracking;
 use super::loading::{Loading, SlowDown};
 use super::observer::{Needs, StepView};
 use super::state::{Peak, StepState};
+use crate::Error;
 use crate::solver::Model;
+use crate::solver::extrinsic::InsertionReport;
 
 /// The explicit time stepper of a run.
 #[derive(Debug)]
@@ -35,6 +38,8 @@ pub struct Stepper {
     started: Instant,
     seconds: f64,
     state: StepState,
+    /// Extrinsic insertion, if the run has it.
+    cracking: Option<Cracking>,
 }
 
 impl Stepper {
@@ -43,7 +48,13 @@ impl Stepper {
     /// kinetic energy counts as work done on the specimen, not an impulse
     /// in the first step's reaction. Curve samples are `sample_strain`
     /// apart, the first one at the first step.
-    pub fn start<T: Real>(model: &mut Model<T>, loading: Loading, dt: f64, sample_strain: f64) -> Self {
+    pub fn start<T: Real>(
+        model: &mut Model<T>,
+        loading: Loading,
+        dt: f64,
+        sample_strain: f64,
+        cracking: Option<Cracking>,
+    ) -> Self {
         let started = Instant::now();
         let (_, rejected) = model.compute_forces(true);
         let v_start = loading.velocity(0.0);
@@ -68,24 +79,32 @@ impl Stepper {
                 work,
                 ..StepState::default()
             },
+            cracking,
         }
     }
 
     /// One explicit step: the nodes move (unless the last step's forces
-    /// moved them), `needs` says what the step must keep, the forces are
-    /// computed (with the next node update if nothing), then the top
-    /// reaction, the work and, if asked, the energies are measured.
+    /// moved them), the facets due are inserted (extrinsic insertion),
+    /// `needs` says what the step must keep, the forces are computed (with
+    /// the next node update if nothing), then the top reaction, the work
+    /// and, if asked, the energies are measured. Fails only if an
+    /// insertion cannot rebuild the model.
     pub fn step<'a, T: Real>(
         &'a mut self,
         model: &'a mut Model<T>,
         needs: impl FnOnce(&StepState) -> Needs,
-    ) -> StepView<'a, T> {
+    ) -> Result<StepView<'a, T>, Error> {
         let dt = self.dt;
         self.loading.adapt(&self.state, model);
         let v_top = self.loading.velocity(self.state.time + 0.5 * dt);
         if !self.fused {
             model.advance(dt, v_top);
         }
+        // The displacements are this step's: insert, before its forces.
+        let new_dt = match self.cracking.as_mut() {
+            Some(c) => c.step(model, dt)?,
+            None => None,
+        };
         let s = &mut self.state;
         s.time += dt;
         s.step += 1;
@@ -93,7 +112,8 @@ impl Stepper {
         s.sampled = s.strain >= self.next_sample;
         s.energy = None;
         let needs = needs(s) | self.loading.needs(s);
-        self.fused = !needs.state;
+        // A change of step needs this step's forces before the update.
+        self.fused = !needs.state && new_dt.is_none();
         let (energy, rejected) = if self.fused {
             let next_v_top = self.loading.velocity(s.time + 0.5 * dt);
             (None, model.forces_then_advance(dt, next_v_top))
@@ -130,10 +150,25 @@ impl Stepper {
             }
             s.samples += 1;
         }
-        StepView {
+        if let Some(new_dt) = new_dt {
+            model.change_step(dt, new_dt);
+            self.dt = new_dt;
+        }
+        Ok(StepView {
             state: &self.state,
             model: (!self.fused).then_some(&*model),
-        }
+        })
+    }
+
+    /// What extrinsic insertion did, if the run has it.
+    pub fn insertion(&self) -> Option<InsertionReport> {
+        self.cracking.as_ref().map(Cracking::report)
+    }
+
+    /// The step in use (s): the initial one, or the one bounded by the inserted facets
+    /// once a crack closed.
+    pub fn dt(&self) -> f64 {
+        self.dt
     }
 
     /// The final state after the last step: its forces and energies

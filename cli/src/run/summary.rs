@@ -91,6 +91,14 @@ pub struct Summary {
     pub precision: Precision,
     /// Memory of the model's arrays (bytes).
     pub memory_bytes: usize,
+    /// With extrinsic insertion: what it did (the facets of the mesh
+    /// that could crack, those inserted, when, and what it cost).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub insertion: Option<crate::solver::extrinsic::InsertionReport>,
+    /// The step at the end of the run (s): `time_step.dt`, or the
+    /// contact-bounded step once a crack closed (extrinsic insertion).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub final_dt: Option<f64>,
 }
 
 /// Geometry of the failed facets: one main crack perpendicular to z shows
@@ -215,6 +223,8 @@ pub(crate) mod fixture {
             threads: 1,
             precision: Precision::F64,
             memory_bytes: 0,
+            insertion: None,
+            final_dt: None,
         }
     }
 }

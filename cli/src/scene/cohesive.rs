@@ -27,6 +27,20 @@ impl From<Integration> for crate::solver::cohesive::Rule {
     }
 }
 
+/// When cohesive elements enter the model.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Insertion {
+    /// Before the run, on every facet of the region, with the intrinsic
+    /// law (the paper's model; default).
+    #[default]
+    Intrinsic,
+    /// During the run: the specimen starts conforming, and a facet of the
+    /// region gets an element with the extrinsic law in the step its
+    /// traction reaches its strength (docs/theory.md#extrinsic-insertion).
+    Extrinsic,
+}
+
 /// Softening branch, by name.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -71,8 +85,11 @@ pub struct CohesiveScene {
     pub softening: SofteningScene,
     /// Facet integration rule.
     pub integration: Integration,
-    /// Where cohesive elements are inserted.
+    /// Where cohesive elements are inserted (with extrinsic insertion:
+    /// the facets that may crack).
     pub region: Region,
+    /// `"intrinsic"` (default) or `"extrinsic"`.
+    pub insertion: Insertion,
 }
 
 impl Default for CohesiveScene {
@@ -89,6 +106,7 @@ impl Default for CohesiveScene {
             softening: SofteningScene::Linear,
             integration: Integration::Nodal,
             region: Region::All,
+            insertion: Insertion::Intrinsic,
         }
     }
 }

@@ -96,6 +96,22 @@ impl Scene {
         if self.output.energy_every == 0 {
             return Err(invalid("output.energy_every", "must be at least 1"));
         }
+        if self.cohesive.insertion == super::Insertion::Extrinsic {
+            if self.cohesive.softening != super::SofteningScene::Linear {
+                return Err(invalid(
+                    "cohesive.softening",
+                    "extrinsic insertion has linear softening only (its law starts at the strength \
+                     and has no elastic branch to pair with Eq. (2) as printed); use \"linear\" \
+                     or cohesive.insertion = \"intrinsic\"",
+                ));
+            }
+            hfdem_kernel::ExtrinsicLaw::new(self.cohesive.params()).map_err(|e| {
+                invalid(
+                    "cohesive.shear_strength",
+                    format!("the extrinsic law refuses tau_0/sigma_0 of these parameters: {e}"),
+                )
+            })?;
+        }
         if let Region::Slab { axis, .. } = self.cohesive.region
             && axis > 2
         {

@@ -8,7 +8,7 @@ use rayon::prelude::*;
 
 use super::central_difference::{self, NodeUpdate};
 use super::cohesive::Rule;
-use super::cohesive::{self, CohesiveChunk, NodeForces, POINTS, Scatter, SlotForces};
+use super::cohesive::{self, CohesiveChunk, NodeForces, POINTS, PointLaw, Scatter, SlotForces};
 use super::constraints::Constraints;
 use super::faces::{self, CohesiveData, ElementShare, PartFinish, PartPass, PassResult, Shared};
 use super::lanes::LANES;
@@ -43,7 +43,10 @@ impl<T: Real> Model<T> {
         let u = &self.u;
         let tets = &self.tets;
         let geo = &self.geo;
-        let law = &self.law;
+        let law = match &self.extrinsic {
+            Some(x) => PointLaw::Extrinsic(x),
+            None => PointLaw::Intrinsic(&self.law),
+        };
         let cross_tets = self.cross_tets.as_slice();
         let c = &mut self.cohesive;
         let integration = c.integration;
@@ -326,6 +329,21 @@ impl<T: Real> Model<T> {
         };
         let parallel = self.parts.len() >= PARALLEL_PARTS;
         central_difference::advance(nodes, &mut self.constraints, dt, v_top, parallel);
+    }
+}
+
+impl<T: Real> Model<T> {
+    /// The step changes from `dt_old` to `dt_new` after the forces just
+    /// computed ([`central_difference::change_step`]); the next
+    /// [`Model::advance`] takes `dt_new`.
+    pub fn change_step(&mut self, dt_old: f64, dt_new: f64) {
+        let nodes = central_difference::Nodes {
+            u: &mut self.u,
+            v: &mut self.v,
+            inv_mass: &self.inv_mass,
+            force: &self.force,
+        };
+        central_difference::change_step(nodes, &self.bc, dt_old, dt_new);
     }
 }
 

@@ -85,6 +85,7 @@ impl Model<f64> {
             elastic: spec.elastic,
             cohesive,
             law: spec.law,
+            extrinsic: None,
             force: vec![[0.0; 3]; n],
             parts,
             cross_tets,

@@ -8,7 +8,7 @@ use hfdem_kernel::Real;
 
 use rayon::prelude::*;
 
-use super::constraints::{Constraints, constrain};
+use super::constraints::{Component, Constraints, component, constrain};
 use super::lanes::{Arith, Baseline, LANES, Lanes, Simd, spread_nodes};
 use super::layout::CHUNK;
 
@@ -85,6 +85,22 @@ pub fn advance<T: Real>(
         let i = *i as usize;
         if let (Some(v), Some(u)) = (v.get_mut(i), u.get_mut(i)) {
             constrain(*flag, dt, v_top, saved, v, u);
+        }
+    }
+}
+
+/// A change of step from `dt_old` to `dt_new` after the forces `f(n)` of
+/// the step in between: `v += (dt_old - dt_new)/2 (-f/m)` on the free
+/// components, so that the next update ([`advance`] with `dt_new`) gives
+/// the central difference on uneven steps,
+/// `v(n+1/2) = v(n-1/2) + (dt_old + dt_new)/2 a(n)`, `u(n+1) = u(n) + dt_new v(n+1/2)`.
+pub fn change_step<T: Real>(nodes: Nodes<'_, T>, bc: &[u8], dt_old: f64, dt_new: f64) {
+    let half = 0.5 * (dt_old - dt_new);
+    for (((v, im), f), flag) in nodes.v.iter_mut().zip(nodes.inv_mass).zip(nodes.force).zip(bc) {
+        for d in 0..3 {
+            if component(*flag, d) == Component::Free {
+                v[d] -= half * f[d].to_f64() * im;
+            }
         }
     }
 }

@@ -50,6 +50,7 @@ pub mod central_difference;
 pub mod cohesive;
 pub mod constraints;
 pub mod contributor;
+pub mod extrinsic;
 pub mod faces;
 pub mod lanes;
 pub mod layout;

@@ -1,7 +1,7 @@
 //! The mechanical model: what it holds, its accessors and its
 //! conversion to another scalar type ([`Model::cast`]).
 
-use hfdem_kernel::{CohesiveLaw, CohesiveState, MIN_STRENGTH_FRACTION, Real};
+use hfdem_kernel::{CohesiveLaw, CohesiveState, ExtrinsicLaw, MIN_STRENGTH_FRACTION, Real};
 use rayon::prelude::*;
 
 use super::cohesive::{Cohesive, POINTS};
@@ -43,8 +43,13 @@ pub struct Model<T = f64> {
     pub elastic: Elastic,
     /// Cohesive elements.
     pub cohesive: Cohesive<T>,
-    /// The point law.
+    /// The point law (of the undamaged penalty, the stable step and the
+    /// strength limit also under extrinsic insertion).
     pub law: CohesiveLaw<T>,
+    /// With extrinsic insertion ([`crate::solver::extrinsic`]), the law of
+    /// the inserted facets; the elements then never take the face assembly
+    /// or the elastic fast path.
+    pub extrinsic: Option<ExtrinsicLaw<T>>,
     /// Internal (resisting) node forces of the last evaluation (N); after
     /// [`Model::forces_then_advance`] by the face assembly, only those of
     /// the `top` and `bottom` nodes (and of the tets with slow faces) are
@@ -120,9 +125,10 @@ impl Model<f64> {
             .chunks(POINTS)
             .zip(&limit2)
             .map(|(points, l2)| {
-                points
-                    .iter()
-                    .all(|s| s.damage <= U::ZERO && s.max_opening * s.max_opening < *l2)
+                self.extrinsic.is_none()
+                    && points
+                        .iter()
+                        .all(|s| s.damage <= U::ZERO && s.max_opening * s.max_opening < *l2)
             })
             .collect();
         let geo: Vec<TetGeometry<U>> = self.geo.iter().map(|g| g.cast()).collect();
@@ -136,6 +142,10 @@ impl Model<f64> {
             limit2,
             source: c.source.clone(),
             integration: c.integration,
+        };
+        let extrinsic = match &self.extrinsic {
+            Some(x) => Some(ExtrinsicLaw::new(x.params().cast::<U>())?),
+            None => None,
         };
         let faces = self.faces.as_ref().and_then(|f| {
             let reported = [self.top.as_slice(), self.bottom.as_slice()].concat();
@@ -164,6 +174,7 @@ impl Model<f64> {
             elastic: self.elastic,
             cohesive,
             law,
+            extrinsic,
             force: self.force.iter().map(|f| f.map(to)).collect(),
             parts: self.parts.clone(),
             cross_tets: self.cross_tets.clone(),

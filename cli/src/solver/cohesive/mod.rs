@@ -13,7 +13,8 @@
 //! formed in f64 before it is rounded to `T`.
 
 use hfdem_kernel::{
-    BlockInput, BlockOutput, CohesiveLaw, CohesiveState, Opening, Real, Traction, integrate_block,
+    BlockInput, BlockOutput, CohesiveLaw, CohesiveState, ExtrinsicLaw, Opening, PointStatus, Real, Traction,
+    integrate_block,
 };
 
 pub mod penalty;
@@ -29,6 +30,19 @@ pub const POINTS: usize = 3;
 
 /// Elements per batch call of the kernel.
 pub const BLOCK: usize = 16;
+
+/// The point law of a model's cohesive elements.
+#[derive(Debug, Clone, Copy)]
+pub enum PointLaw<'a, T> {
+    /// The paper's intrinsic law (Eqs. 1-6), elements inserted before the
+    /// run, through the kernel's batch entry point and the elastic fast
+    /// path.
+    Intrinsic(&'a CohesiveLaw<T>),
+    /// The extrinsic law (docs/theory.md#extrinsic-law) of facets inserted
+    /// during the run ([`crate::solver::extrinsic`]): no elastic branch, so
+    /// every element takes the kernel path, point by point.
+    Extrinsic(&'a ExtrinsicLaw<T>),
+}
 
 /// Orthonormal frame of a facet: normal (A to B) and two tangents.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -171,7 +185,7 @@ impl<T: Real> Cohesive<T> {
 /// the kernel's `max_opening` is left at its last value: it is below the
 /// smallest onset, so no damage can follow from it either way.
 pub fn forces<T: Real>(
-    law: &CohesiveLaw<T>,
+    law: PointLaw<'_, T>,
     chunk: CohesiveChunk<'_, T>,
     u: &[[f64; 3]],
     force: impl Scatter<T>,
@@ -183,13 +197,16 @@ pub fn forces<T: Real>(
 /// [`forces`] with kernel batches of `B` elements (its scratch arrays are
 /// zeroed once per call: `B = 1` for a call on one element).
 pub fn forces_by<T: Real, const B: usize>(
-    law: &CohesiveLaw<T>,
+    law: PointLaw<'_, T>,
     chunk: CohesiveChunk<'_, T>,
     u: &[[f64; 3]],
     mut force: impl Scatter<T>,
     energy: bool,
 ) -> (CohesiveEnergy, CohesiveCounts) {
-    let penalty = Penalty::of(&law.params());
+    let penalty = Penalty::of(&match law {
+        PointLaw::Intrinsic(l) => l.params(),
+        PointLaw::Extrinsic(l) => l.params(),
+    });
     let isotropic = penalty.is_isotropic();
     let rule = chunk.integration;
     let gauss = rule::gauss::<T>();
@@ -270,8 +287,20 @@ pub fn forces_by<T: Real, const B: usize>(
                 new: &mut new[..q],
                 traction: &mut traction[..q],
             };
-            if let Ok(r) = integrate_block(law, input, output) {
-                counts.rejected += r.non_finite + r.invalid_strength;
+            match law {
+                PointLaw::Intrinsic(law) => {
+                    if let Ok(r) = integrate_block(law, input, output) {
+                        counts.rejected += r.non_finite + r.invalid_strength;
+                    }
+                }
+                PointLaw::Extrinsic(law) => {
+                    for p in 0..q {
+                        let up = law.update(input.strength[p], &input.old[p], &input.opening[p]);
+                        output.new[p] = up.state;
+                        output.traction[p] = up.traction;
+                        counts.rejected += usize::from(up.status != PointStatus::Ok);
+                    }
+                }
             }
             for (k, e) in slow[..n_slow].iter().enumerate() {
                 let e = *e;
@@ -285,12 +314,19 @@ pub fn forces_by<T: Real, const B: usize>(
                     chunk.state[POINTS * e + g] = st;
                     elastic &= st.damage <= T::ZERO && st.max_opening * st.max_opening < chunk.limit2[e];
                     if energy {
-                        out.elastic +=
-                            (w * law.recoverable_energy(st.damage, &opening[POINTS * k + g])).to_f64();
+                        let o = &opening[POINTS * k + g];
+                        let stored = match law {
+                            PointLaw::Intrinsic(law) => law.recoverable_energy(st.damage, o),
+                            PointLaw::Extrinsic(law) => {
+                                law.recoverable_energy(chunk.strength[POINTS * e + g], &st, o)
+                            }
+                        };
+                        out.elastic += (w * stored).to_f64();
                         out.dissipated += (w * st.dissipated).to_f64();
                     }
                 }
-                chunk.elastic[e] = elastic;
+                // An extrinsic element has no elastic branch to take.
+                chunk.elastic[e] = elastic && matches!(law, PointLaw::Intrinsic(_));
             }
         }
         start = end;
@@ -410,7 +446,13 @@ mod tests {
             limit2: &c.limit2,
             integration: c.integration,
         };
-        let (e, _) = forces(law, chunk, u, NodeForces { f: &mut f, offset: 0 }, true);
+        let (e, _) = forces(
+            PointLaw::Intrinsic(law),
+            chunk,
+            u,
+            NodeForces { f: &mut f, offset: 0 },
+            true,
+        );
         (f, e)
     }
 

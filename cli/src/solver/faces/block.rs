@@ -270,7 +270,13 @@ fn slow_element<'a, T: Real>(
         limit2: &c.limit2[e..e + 1],
         integration: Rule::Nodal,
     };
-    let (en, counts) = cohesive::forces_by::<T, 1>(s.law, chunk, s.u, SlotForces { f: forces }, energy);
+    let (en, counts) = cohesive::forces_by::<T, 1>(
+        cohesive::PointLaw::Intrinsic(s.law),
+        chunk,
+        s.u,
+        SlotForces { f: forces },
+        energy,
+    );
     out.energy.cohesive += en.elastic;
     out.energy.dissipated += en.dissipated;
     out.rejected += counts.rejected;

@@ -1,0 +1,263 @@
+//! Extrinsic insertion (docs/theory.md#extrinsic-insertion): the run
+//! starts on the conforming mesh, with shared nodes and no cohesive
+//! element, and a cohesive element is inserted at a candidate facet in
+//! the step where the traction the bulk puts on it reaches its Eq. (8)
+//! strength (the kernel's [`ExtrinsicLaw::inserts`]).
+//!
+//! Each step, before the forces: [`criterion`] computes every intact
+//! candidate facet's traction from the stresses of its two tets and lists
+//! the facets due, in facet order; [`split`] rebuilds the model with
+//! those facets inserted, the nodes split where the tets around them are
+//! now disconnected, every state carried over. The candidate facets are
+//! those of the scene's region, in the order (and with the Eq. (8)
+//! strengths) of the intrinsic run's elements, so that the same seed gives
+//! both runs the same facet strengths.
+
+mod criterion;
+mod split;
+
+use hfdem_kernel::{CohesiveLaw, ExtrinsicLaw, Real};
+
+use super::cohesive::Rule;
+use super::model::Model;
+use super::solid::Elastic;
+use crate::Error;
+use crate::insertion::{CohesiveElement, CohesiveMesh, Region, insert_where};
+use crate::mesh::TetMesh;
+
+pub use criterion::facet_traction;
+
+/// What extrinsic insertion needs besides the mesh.
+#[derive(Debug, Clone, Copy)]
+pub struct ExtrinsicSpec<'a> {
+    /// Bulk material.
+    pub elastic: Elastic,
+    /// The intrinsic law of the same parameters: its penalty `K1` is the
+    /// contact of closed cracks, and its stable-step estimate with every
+    /// candidate facet inserted bounds the step once a crack closes.
+    pub law: CohesiveLaw<f64>,
+    /// Normal strength of each candidate facet (MPa), in the order of the
+    /// candidates' cohesive mesh ([`crate::insertion::insert`] on the region).
+    pub strength: &'a [f64],
+    /// Facet rule of the inserted elements.
+    pub integration: Rule,
+    /// Where facets may crack.
+    pub region: Region,
+}
+
+/// One candidate facet.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Candidate {
+    /// Its index among the mesh's interior facets ([`TetMesh::facets`]).
+    interior: u32,
+    /// Tets A and B.
+    tets: [u32; 2],
+    /// Reference unit normal from A to B.
+    normal: [f64; 3],
+}
+
+/// What extrinsic insertion reports.
+#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize)]
+pub struct InsertionReport {
+    /// Candidate facets (interior facets of the region).
+    pub candidates: usize,
+    /// Facets inserted.
+    pub inserted: usize,
+    /// Steps in which some facet was inserted.
+    pub events: usize,
+    /// Step of the first insertion (0: none).
+    pub first_step: u64,
+    /// Nodes of the conforming mesh the run started on.
+    pub nodes_at_start: usize,
+    /// Wall time spent checking the criterion (s).
+    pub criterion_seconds: f64,
+    /// Wall time spent splitting and rebuilding the model (s).
+    pub split_seconds: f64,
+    /// Step from which the step bound by the inserted facets took over:
+    /// the first insertion, or an earlier closed crack (0: never).
+    pub bounded_step_from: u64,
+    /// The critical step with the undamaged penalty on every candidate
+    /// facet, which bounds the step from then on (s; 0: not needed).
+    pub bounded_critical_step: f64,
+}
+
+/// What one step of insertion did.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct StepInsertions {
+    /// Facets inserted this step.
+    pub inserted: usize,
+    /// Some inserted facet is closed (normal opening < 0 at a node pair).
+    pub contact: bool,
+}
+
+/// Extrinsic insertion over a run (see the module docs).
+#[derive(Debug, Clone)]
+pub struct Extrinsic {
+    mesh: TetMesh,
+    candidates: Vec<Candidate>,
+    strength: Vec<f64>,
+    inserted: Vec<bool>,
+    /// Per-tet stresses of the last check (scratch).
+    stress: Vec<[f64; 6]>,
+    law: ExtrinsicLaw<f64>,
+    intrinsic: CohesiveLaw<f64>,
+    elastic: Elastic,
+    integration: Rule,
+    steps: u64,
+    report: InsertionReport,
+}
+
+impl Extrinsic {
+    /// Extrinsic insertion on `mesh` (conforming) and the model it starts
+    /// from: the conforming mesh, no cohesive element. `candidates` is
+    /// the cohesive mesh of the region (its elements are the candidate
+    /// facets, in order). Fails on a mesh the insertion refuses, on
+    /// strengths of another count, or on a law the extrinsic law refuses.
+    pub fn start(
+        mesh: &TetMesh,
+        candidates: &CohesiveMesh,
+        spec: ExtrinsicSpec<'_>,
+    ) -> Result<(Self, Model<f64>), Error> {
+        if spec.strength.len() != candidates.cohesive.len() {
+            return Err(Error::InvalidValue {
+                field: "strengths".into(),
+                reason: format!(
+                    "{} strengths for {} candidate facets",
+                    spec.strength.len(),
+                    candidates.cohesive.len()
+                ),
+            });
+        }
+        let law = ExtrinsicLaw::new(spec.law.params()).map_err(|e| Error::InvalidValue {
+            field: "cohesive".into(),
+            reason: format!("the extrinsic law refuses these parameters: {e}"),
+        })?;
+        // The interior index of each candidate, in the insertion's order.
+        let mut interior = Vec::with_capacity(candidates.cohesive.len());
+        let conforming = insert_where(mesh, |i, centroid| {
+            if spec.region.contains(centroid) {
+                interior.push(i as u32);
+            }
+            false
+        })?;
+        if interior.len() != candidates.cohesive.len() {
+            return Err(Error::InvalidValue {
+                field: "cohesive.region".into(),
+                reason: format!(
+                    "{} facets of the region, but {} candidate elements",
+                    interior.len(),
+                    candidates.cohesive.len()
+                ),
+            });
+        }
+        let candidates: Vec<Candidate> = interior
+            .iter()
+            .zip(&candidates.cohesive)
+            .map(|(i, c): (&u32, &CohesiveElement)| Candidate {
+                interior: *i,
+                tets: c.tets,
+                normal: c.normal,
+            })
+            .collect();
+        let x = Extrinsic {
+            mesh: mesh.clone(),
+            inserted: vec![false; candidates.len()],
+            report: InsertionReport {
+                candidates: candidates.len(),
+                nodes_at_start: conforming.nodes.len(),
+                ..InsertionReport::default()
+            },
+            candidates,
+            strength: spec.strength.to_vec(),
+            stress: Vec::new(),
+            law,
+            intrinsic: spec.law,
+            elastic: spec.elastic,
+            integration: spec.integration,
+            steps: 0,
+        };
+        let model = x.model_of(&conforming, &[])?;
+        Ok((x, model))
+    }
+
+    /// One step of insertion, at the current displacements and before the
+    /// forces: the candidate facets whose traction reaches their strength
+    /// are inserted (the model rebuilt with its nodes split). Also says
+    /// whether an inserted facet is closed.
+    pub fn step<T: Real>(&mut self, model: &mut Model<T>) -> Result<StepInsertions, Error> {
+        self.steps += 1;
+        let t = std::time::Instant::now();
+        let due = self.due(model);
+        let contact = self.contact(model);
+        self.report.criterion_seconds += t.elapsed().as_secs_f64();
+        if !due.is_empty() {
+            let t = std::time::Instant::now();
+            self.insert(model, &due)?;
+            self.report.split_seconds += t.elapsed().as_secs_f64();
+            self.report.events += 1;
+            self.report.inserted += due.len();
+            if self.report.first_step == 0 {
+                self.report.first_step = self.steps;
+            }
+        }
+        Ok(StepInsertions {
+            inserted: due.len(),
+            contact,
+        })
+    }
+
+    /// Records that the step bound by the inserted facets, of critical
+    /// step `critical` (s), took over at this step.
+    pub fn bounded_step_began(&mut self, critical: f64) {
+        if self.report.bounded_step_from == 0 {
+            self.report.bounded_step_from = self.steps;
+            self.report.bounded_critical_step = critical;
+        }
+    }
+
+    /// The critical step (s) once facets are inserted: that of the model
+    /// with every candidate facet inserted and its undamaged penalty (`K1`
+    /// normal, `K2` shear), by power iteration. It bounds the contact
+    /// penalty `K1` of any set of closed cracks (the shear penalty only
+    /// adds to it) and the unloading secant `s (1 - D)/d_max` of an
+    /// inserted facet once `d_max` exceeds `s/K1`
+    /// (docs/theory.md#extrinsic-insertion).
+    pub fn bounded_critical_step(&self) -> Result<f64, Error> {
+        let all = insert_where(&self.mesh, |i, _| {
+            self.candidates
+                .binary_search_by_key(&(i as u32), |c| c.interior)
+                .is_ok()
+        })?;
+        let model = Model::new(
+            &all,
+            super::ModelSpec {
+                elastic: self.elastic,
+                law: self.intrinsic,
+                strength: &self.strength,
+                integration: self.integration,
+            },
+        )?;
+        let (omega2, _) = model.omega2_power(5000, 1e-7);
+        Ok(2.0 / omega2.sqrt())
+    }
+
+    /// What insertion did so far.
+    pub fn report(&self) -> InsertionReport {
+        self.report
+    }
+
+    /// The candidate facets' inserted flags, in candidate order.
+    pub fn inserted(&self) -> &[bool] {
+        &self.inserted
+    }
+
+    /// The candidate facets' strengths (MPa).
+    pub fn strengths(&self) -> &[f64] {
+        &self.strength
+    }
+
+    /// The f64 extrinsic law of the criterion.
+    pub fn law(&self) -> &ExtrinsicLaw<f64> {
+        &self.law
+    }
+}

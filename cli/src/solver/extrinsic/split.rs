@@ -1,0 +1,95 @@
+//! Node splitting around newly inserted facets
+//! (docs/theory.md#extrinsic-insertion): the model rebuilt on the mesh
+//! with the inserted facets, its state carried over.
+//!
+//! The split mesh comes from [`crate::insertion::insert_where`]: the
+//! corners of the tets are joined across every facet not inserted, and
+//! each class is a node, so a node is duplicated exactly where the tets
+//! around it are disconnected through cracked facets. Every node of the
+//! new mesh is part of one node of the old one (a split only separates),
+//! and takes its displacement, velocity and boundary-condition flags;
+//! its lumped mass is the quarter-masses of its own tets, so the masses
+//! of the copies sum to the old mass and, with equal velocities, the
+//! momentum is the old momentum (both to round-off). The cohesive states
+//! follow their facets; new elements start with no history.
+
+use hfdem_kernel::{CohesiveState, Real};
+
+use super::Extrinsic;
+use crate::Error;
+use crate::insertion::{CohesiveMesh, insert_where};
+use crate::solver::ModelSpec;
+use crate::solver::cohesive::POINTS;
+use crate::solver::model::Model;
+
+impl Extrinsic {
+    /// The f64 model of the split mesh `cmesh`, whose cohesive elements
+    /// are the candidates `ids` (in order), at rest, with the extrinsic
+    /// law and no face assembly.
+    pub(super) fn model_of(&self, cmesh: &CohesiveMesh, ids: &[u32]) -> Result<Model<f64>, Error> {
+        let strength: Vec<f64> = ids.iter().map(|k| self.strength[*k as usize]).collect();
+        let mut model = Model::new(
+            cmesh,
+            ModelSpec {
+                elastic: self.elastic,
+                law: self.intrinsic,
+                strength: &strength,
+                integration: self.integration,
+            },
+        )?;
+        model.extrinsic = Some(self.law);
+        model.faces = None;
+        model.cohesive.elastic.fill(false);
+        model.cohesive.source = ids.to_vec();
+        Ok(model)
+    }
+
+    /// Inserts the candidates `due` (in order, none inserted yet) into
+    /// `model`: the model rebuilt on the split mesh in `T`, with the
+    /// displacements, velocities, flags, cohesive states and contributors
+    /// of the old one carried over (see the module docs).
+    pub(super) fn insert<T: Real>(&mut self, model: &mut Model<T>, due: &[u32]) -> Result<(), Error> {
+        for k in due {
+            self.inserted[*k as usize] = true;
+        }
+        let interior = self.candidates.last().map_or(0, |c| c.interior as usize + 1);
+        let mut by_interior = vec![false; interior];
+        let mut ids = Vec::new();
+        for (k, c) in self.candidates.iter().enumerate() {
+            if self.inserted[k] {
+                by_interior[c.interior as usize] = true;
+                ids.push(k as u32);
+            }
+        }
+        let cmesh = insert_where(&self.mesh, |i, _| by_interior.get(i).copied().unwrap_or(false))?;
+        let mut new: Model<T> = self.model_of(&cmesh, &ids)?.cast::<T>()?;
+        // Nodes: each new node from the old node of any of its corners.
+        let mut flags = vec![0u8; new.x0.len()];
+        for (nt, ot) in new.tets.iter().zip(&model.tets) {
+            for l in 0..4 {
+                let (n, o) = (nt[l] as usize, ot[l] as usize);
+                new.u[n] = model.u[o];
+                new.v[n] = model.v[o];
+                flags[n] = model.bc()[o];
+            }
+        }
+        new.update_bc(|bc| bc.copy_from_slice(&flags));
+        // Cohesive states by facet: both lists are in candidate order.
+        let old = &model.cohesive;
+        let mut e_old = 0;
+        for (e, id) in new.cohesive.source.clone().iter().enumerate() {
+            while e_old < old.len() && old.source[e_old] < *id {
+                e_old += 1;
+            }
+            let states = if e_old < old.len() && old.source[e_old] == *id {
+                old.state[POINTS * e_old..POINTS * (e_old + 1)].to_vec()
+            } else {
+                vec![CohesiveState::default(); POINTS]
+            };
+            new.cohesive.state[POINTS * e..POINTS * (e + 1)].copy_from_slice(&states);
+        }
+        new.contributors = model.contributors.clone();
+        *model = new;
+        Ok(())
+    }
+}
