@@ -142,6 +142,27 @@ pub fn summary_text(s: &Summary) -> String {
         s.energy.kinetic,
         s.energy.dissipated,
         100.0 * s.max_balance_error,
+    ) + &s.insertion.map(|i| insertion_text(&i, s)).unwrap_or_default()
+}
+
+/// The extrinsic-insertion line of [`summary_text`].
+fn insertion_text(i: &crate::solver::extrinsic::InsertionReport, s: &Summary) -> String {
+    format!(
+        "\nextrinsic insertion: {} of {} facets inserted in {} steps (first at step {}); nodes {} -> {}; \
+         step bounded by the inserted facets (critical {:.3e} s) from step {} for {} of {} steps; \
+         criterion {:.2} s, splitting {:.2} s",
+        i.inserted,
+        i.candidates,
+        i.events,
+        i.first_step,
+        i.nodes_at_start,
+        s.nodes,
+        i.bounded_critical_step,
+        i.bounded_step_from,
+        i.bounded_steps,
+        s.steps,
+        i.criterion_seconds,
+        i.split_seconds,
     )
 }
 

@@ -9,14 +9,21 @@ use crate::Error;
 use crate::solver::Model;
 use crate::solver::extrinsic::{Extrinsic, InsertionReport};
 
-/// Extrinsic insertion over a run, with the step rule it needs.
+/// Extrinsic insertion over a run, with the step rule it needs: the
+/// bulk step while no inserted facet can act, the step bounded by the
+/// inserted facets ([`Extrinsic::bounded_critical_step`], computed once)
+/// while some facet that can open is active or closed.
 #[derive(Debug, Clone)]
 pub struct Cracking {
     extrinsic: Extrinsic,
     /// The fraction of the critical step the run uses (`time.safety`).
     safety: f64,
-    /// The step bounded by the inserted facets is in use.
-    bounded: bool,
+    /// The step of the conforming model (s), set at the first step.
+    bulk: Option<f64>,
+    /// The bounded step (s), once computed.
+    bounded: Option<f64>,
+    /// The critical step it comes from (s).
+    critical: f64,
 }
 
 impl Cracking {
@@ -26,24 +33,36 @@ impl Cracking {
         Cracking {
             extrinsic,
             safety,
-            bounded: false,
+            bulk: None,
+            bounded: None,
+            critical: 0.0,
         }
     }
 
-    /// Inserts the facets due at the model's displacements. Returns the
-    /// new, smaller step (s) at the first insertion (or closed crack) if
-    /// the inserted facets bound the step below `dt` (see
-    /// [`Extrinsic::bounded_critical_step`]).
+    /// Inserts the facets due at the model's displacements, and says which
+    /// step comes next: `Some` new step (s) if it changes from `dt`, to
+    /// the bounded one (inserted facets active or closed) or back to the
+    /// bulk one (none).
     pub fn step<T: Real>(&mut self, model: &mut Model<T>, dt: f64) -> Result<Option<f64>, Error> {
+        let bulk = *self.bulk.get_or_insert(dt);
         let done = self.extrinsic.step(model)?;
-        if self.bounded || (done.inserted == 0 && !done.contact) {
-            return Ok(None);
-        }
-        self.bounded = true;
-        let critical = self.extrinsic.bounded_critical_step()?;
-        self.extrinsic.bounded_step_began(critical);
-        let bounded = self.safety * critical;
-        Ok((bounded < dt).then_some(bounded))
+        let bounded = done.active || done.contact;
+        let next = if bounded {
+            match self.bounded {
+                Some(b) => b,
+                None => {
+                    self.critical = self.extrinsic.bounded_critical_step()?;
+                    let b = (self.safety * self.critical).min(bulk);
+                    self.bounded = Some(b);
+                    b
+                }
+            }
+        } else {
+            bulk
+        };
+        let changed = next != dt;
+        self.extrinsic.record_step(bounded, changed, self.critical);
+        Ok(changed.then_some(next))
     }
 
     /// What insertion did.

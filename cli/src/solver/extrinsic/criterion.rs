@@ -33,10 +33,16 @@ pub fn facet_traction(a: &[f64; 6], b: &[f64; 6], n: [f64; 3]) -> Traction<f64> 
     }
 }
 
+/// The squared Frobenius norm of a symmetric tensor in Voigt order.
+fn frobenius2(s: &[f64; 6]) -> f64 {
+    s[0] * s[0] + s[1] * s[1] + s[2] * s[2] + 2.0 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5])
+}
+
 impl Extrinsic {
     /// The intact candidate facets whose traction reaches their strength
     /// at the model's displacements ([`hfdem_kernel::ExtrinsicLaw::inserts`]),
-    /// in candidate order. Tet stresses and facet checks are in f64 and
+    /// in candidate order; none, without looking at the facets, if no
+    /// tet's stress could reach the weakest intact facet's strength. Tet stresses and facet checks are in f64 and
     /// independent of one another, so the list is the same on any number
     /// of threads.
     pub(super) fn due<T: Real>(&mut self, model: &Model<T>) -> Vec<u32> {
@@ -48,21 +54,45 @@ impl Extrinsic {
             solid::stress(lambda, mu, &solid::strain(&g, &u))
         };
         self.stress.resize(model.tets.len(), [0.0; 6]);
-        if parallel {
-            self.stress.par_chunks_mut(CHUNK).enumerate().for_each(|(c, s)| {
-                s.iter_mut()
-                    .enumerate()
-                    .for_each(|(k, s)| *s = tet_stress(c * CHUNK + k))
-            });
+        self.norm.resize(model.tets.len(), 0.0);
+        // Each tet's stress and its Frobenius norm; the chunk's largest.
+        let fill = |c: usize, (s, n): (&mut [[f64; 6]], &mut [f64])| {
+            s.iter_mut().zip(n).enumerate().fold(0.0f64, |m, (k, (s, n))| {
+                *s = tet_stress(c * CHUNK + k);
+                *n = frobenius2(s).sqrt();
+                m.max(*n)
+            })
+        };
+        let largest = if parallel {
+            self.stress
+                .par_chunks_mut(CHUNK)
+                .zip(self.norm.par_chunks_mut(CHUNK))
+                .enumerate()
+                .map(|(c, s)| fill(c, s))
+                .reduce(|| 0.0, f64::max)
         } else {
             self.stress
-                .iter_mut()
+                .chunks_mut(CHUNK)
+                .zip(self.norm.chunks_mut(CHUNK))
                 .enumerate()
-                .for_each(|(t, s)| *s = tet_stress(t));
+                .fold(0.0, |m, (c, s)| m.max(fill(c, s)))
+        };
+        // |sigma n| <= the Frobenius norm of the mean stress <= the larger
+        // of the two tets', and t_eff <= |t| max(1, 1/beta): a facet whose
+        // strength exceeds that bound is not due, and none is if the
+        // weakest intact one is not (the margin covers the rounding of
+        // both sides).
+        let widen = 1.0f64.max(1.0 / self.law.beta()) * (1.0 + 1e-9);
+        if largest * widen < self.weakest_intact {
+            return Vec::new();
         }
-        let (stress, law) = (&self.stress, &self.law);
+        let (stress, norm, law) = (&self.stress, &self.norm, &self.law);
         let check = |(k, c): (usize, &super::Candidate)| {
-            let t = facet_traction(&stress[c.tets[0] as usize], &stress[c.tets[1] as usize], c.normal);
+            let [a, b] = c.tets.map(|t| t as usize);
+            if norm[a].max(norm[b]) * widen < self.strength[k] {
+                return None;
+            }
+            let t = facet_traction(&stress[a], &stress[b], c.normal);
             law.inserts(self.strength[k], &t).then_some(k as u32)
         };
         let open = |k: &(usize, &super::Candidate)| !self.inserted[k.0];
@@ -83,17 +113,29 @@ impl Extrinsic {
         }
     }
 
-    /// True if some inserted facet is closed: the jump of a node pair along
-    /// the facet's reference normal is negative (the contact penalty acts).
-    pub(super) fn contact<T: Real>(&self, model: &Model<T>) -> bool {
+    /// What the inserted facets that can open (some node pair split) say
+    /// of the step: `(active, contact)`, some such facet is still active
+    /// (a point with D < 1), some is closed (the jump of a node pair
+    /// along the facet's reference normal is negative: the contact
+    /// penalty acts, failed or not).
+    pub(super) fn activity<T: Real>(&self, model: &Model<T>) -> (bool, bool) {
         let c = &model.cohesive;
-        (0..c.len()).any(|e| {
-            let n = self.candidates[c.source[e] as usize].normal;
+        let (mut active, mut contact) = (false, false);
+        for e in 0..c.len() {
             let nodes = c.nodes[e];
-            (0..3).any(|k| {
+            if (0..3).all(|k| nodes[k] == nodes[3 + k]) {
+                continue;
+            }
+            active |= !c.failed(e);
+            let n = self.candidates[c.source[e] as usize].normal;
+            contact |= (0..3).any(|k| {
                 let (a, b) = (model.u[nodes[k] as usize], model.u[nodes[3 + k] as usize]);
                 dot([b[0] - a[0], b[1] - a[1], b[2] - a[2]], n) < 0.0
-            })
-        })
+            });
+            if active && contact {
+                break;
+            }
+        }
+        (active, contact)
     }
 }

@@ -73,11 +73,16 @@ pub struct InsertionReport {
     pub criterion_seconds: f64,
     /// Wall time spent splitting and rebuilding the model (s).
     pub split_seconds: f64,
-    /// Step from which the step bound by the inserted facets took over:
-    /// the first insertion, or an earlier closed crack (0: never).
+    /// Step at which the step bound by the inserted facets first took
+    /// over (0: never).
     pub bounded_step_from: u64,
+    /// Steps taken at the bounded step.
+    pub bounded_steps: u64,
+    /// Changes of step (to the bounded one and back).
+    pub step_changes: u64,
     /// The critical step with the undamaged penalty on every candidate
-    /// facet, which bounds the step from then on (s; 0: not needed).
+    /// facet, which bounds the step while facets are active or closed
+    /// (s; 0: not needed).
     pub bounded_critical_step: f64,
 }
 
@@ -86,7 +91,11 @@ pub struct InsertionReport {
 pub struct StepInsertions {
     /// Facets inserted this step.
     pub inserted: usize,
-    /// Some inserted facet is closed (normal opening < 0 at a node pair).
+    /// Some inserted facet that can open (a node pair split) has not
+    /// failed: its secant and contact stiffness bound the step.
+    pub active: bool,
+    /// Some inserted facet that can open is closed (normal opening < 0 at
+    /// a node pair): the contact penalty bounds the step.
     pub contact: bool,
 }
 
@@ -99,6 +108,11 @@ pub struct Extrinsic {
     inserted: Vec<bool>,
     /// Per-tet stresses of the last check (scratch).
     stress: Vec<[f64; 6]>,
+    /// Their Frobenius norms (MPa; scratch).
+    norm: Vec<f64>,
+    /// The smallest strength of the intact candidates (MPa; infinite if
+    /// none is left).
+    weakest_intact: f64,
     law: ExtrinsicLaw<f64>,
     intrinsic: CohesiveLaw<f64>,
     elastic: Elastic,
@@ -170,6 +184,8 @@ impl Extrinsic {
             candidates,
             strength: spec.strength.to_vec(),
             stress: Vec::new(),
+            norm: Vec::new(),
+            weakest_intact: spec.strength.iter().copied().fold(f64::INFINITY, f64::min),
             law,
             intrinsic: spec.law,
             elastic: spec.elastic,
@@ -183,12 +199,11 @@ impl Extrinsic {
     /// One step of insertion, at the current displacements and before the
     /// forces: the candidate facets whose traction reaches their strength
     /// are inserted (the model rebuilt with its nodes split). Also says
-    /// whether an inserted facet is closed.
+    /// whether inserted facets are active or closed (after the insertion).
     pub fn step<T: Real>(&mut self, model: &mut Model<T>) -> Result<StepInsertions, Error> {
         self.steps += 1;
         let t = std::time::Instant::now();
         let due = self.due(model);
-        let contact = self.contact(model);
         self.report.criterion_seconds += t.elapsed().as_secs_f64();
         if !due.is_empty() {
             let t = std::time::Instant::now();
@@ -200,19 +215,27 @@ impl Extrinsic {
                 self.report.first_step = self.steps;
             }
         }
+        let (active, contact) = self.activity(model);
         Ok(StepInsertions {
             inserted: due.len(),
+            active,
             contact,
         })
     }
 
-    /// Records that the step bound by the inserted facets, of critical
-    /// step `critical` (s), took over at this step.
-    pub fn bounded_step_began(&mut self, critical: f64) {
-        if self.report.bounded_step_from == 0 {
-            self.report.bounded_step_from = self.steps;
-            self.report.bounded_critical_step = critical;
+    /// Records the step rule of this step: `bounded` (the step bound by
+    /// the inserted facets, of critical step `critical`, s) or not, and
+    /// whether the step changed.
+    pub fn record_step(&mut self, bounded: bool, changed: bool, critical: f64) {
+        let r = &mut self.report;
+        if bounded {
+            r.bounded_steps += 1;
+            if r.bounded_step_from == 0 {
+                r.bounded_step_from = self.steps;
+                r.bounded_critical_step = critical;
+            }
         }
+        r.step_changes += u64::from(changed);
     }
 
     /// The critical step (s) once facets are inserted: that of the model

@@ -25,7 +25,7 @@ use crate::solver::model::Model;
 impl Extrinsic {
     /// The f64 model of the split mesh `cmesh`, whose cohesive elements
     /// are the candidates `ids` (in order), at rest, with the extrinsic
-    /// law and no face assembly.
+    /// law and no face assembly; `cohesive.source` names candidates.
     pub(super) fn model_of(&self, cmesh: &CohesiveMesh, ids: &[u32]) -> Result<Model<f64>, Error> {
         let strength: Vec<f64> = ids.iter().map(|k| self.strength[*k as usize]).collect();
         let mut model = Model::new(
@@ -40,7 +40,11 @@ impl Extrinsic {
         model.extrinsic = Some(self.law);
         model.faces = None;
         model.cohesive.elastic.fill(false);
-        model.cohesive.source = ids.to_vec();
+        // The model orders its elements by parallel part; `source` names
+        // each one's place in `cmesh`, whose element j is candidate ids[j].
+        for s in &mut model.cohesive.source {
+            *s = ids[*s as usize];
+        }
         Ok(model)
     }
 
@@ -52,6 +56,12 @@ impl Extrinsic {
         for k in due {
             self.inserted[*k as usize] = true;
         }
+        self.weakest_intact = self
+            .strength
+            .iter()
+            .zip(&self.inserted)
+            .filter(|(_, i)| !**i)
+            .fold(f64::INFINITY, |m, (s, _)| m.min(*s));
         let interior = self.candidates.last().map_or(0, |c| c.interior as usize + 1);
         let mut by_interior = vec![false; interior];
         let mut ids = Vec::new();
@@ -74,19 +84,19 @@ impl Extrinsic {
             }
         }
         new.update_bc(|bc| bc.copy_from_slice(&flags));
-        // Cohesive states by facet: both lists are in candidate order.
+        // Cohesive states by facet (both models order their elements by
+        // part, so through the candidate each names).
         let old = &model.cohesive;
-        let mut e_old = 0;
-        for (e, id) in new.cohesive.source.clone().iter().enumerate() {
-            while e_old < old.len() && old.source[e_old] < *id {
-                e_old += 1;
+        let mut old_of = vec![u32::MAX; self.candidates.len()];
+        for (e, id) in old.source.iter().enumerate() {
+            old_of[*id as usize] = e as u32;
+        }
+        for (e, id) in new.cohesive.source.iter().enumerate() {
+            let states = &mut new.cohesive.state[POINTS * e..POINTS * (e + 1)];
+            match old_of[*id as usize] as usize {
+                o if o < old.len() => states.copy_from_slice(&old.state[POINTS * o..POINTS * (o + 1)]),
+                _ => states.fill(CohesiveState::default()),
             }
-            let states = if e_old < old.len() && old.source[e_old] == *id {
-                old.state[POINTS * e_old..POINTS * (e_old + 1)].to_vec()
-            } else {
-                vec![CohesiveState::default(); POINTS]
-            };
-            new.cohesive.state[POINTS * e..POINTS * (e + 1)].copy_from_slice(&states);
         }
         new.contributors = model.contributors.clone();
         *model = new;
