@@ -776,14 +776,13 @@ fn inserted_elements_keep_their_facet_and_state_on_one_part() {
     assert_eq!(s.wrong_state, 0, "of {} carried states", s.carried);
 }
 
-/// Fails on 3755314: with several parallel parts `Model::new` orders the
-/// cohesive elements by part (`build::group_cohesive`), but
-/// `Extrinsic::model_of` (cli/src/solver/extrinsic/split.rs:43) then
-/// overwrites `source` with the candidate ids in candidate order, so
-/// elements name other facets and `Extrinsic::insert` carries states to
-/// the wrong facets.
+/// Failed on 3755314 (120406 of 161423 element checks named the wrong
+/// facet): with several parallel parts `Model::new` orders the cohesive
+/// elements by part (`build::group_cohesive`), and `Extrinsic::model_of`
+/// overwrote `source` with the candidate ids in candidate order, so
+/// elements named other facets and `Extrinsic::insert` carried states to
+/// the wrong facets. Fixed by mapping `source` through the candidates.
 #[test]
-#[ignore = "library bug: cohesive.source mislabelled on models of several parts (split.rs:43)"]
 fn inserted_elements_keep_their_facet_and_state_on_two_parts() {
     let s = random_insertions(&block(0.5, 7), 0x4d4f_4d45);
     assert!(s.parts > 1);
