@@ -18,7 +18,7 @@
 
 use crate::Error;
 use crate::disjoint_sets::DisjointSets;
-use crate::mesh::{FACE_NODES, TetMesh, check_tet_volume, triangle_area_normal};
+use crate::mesh::{FACE_NODES, Facets, TetMesh, check_tet_volume, triangle_area_normal};
 
 /// Where to insert cohesive elements. A facet is inside if its centroid is
 /// (bounds inclusive).
@@ -154,8 +154,15 @@ pub fn insert(mesh: &TetMesh, region: &Region) -> Result<CohesiveMesh, Error> {
 /// facet's index in that order and its centroid. Extrinsic insertion
 /// ([`crate::solver::extrinsic`]) rebuilds the split mesh this way each
 /// time facets crack.
-pub fn insert_where(
+pub fn insert_where(mesh: &TetMesh, pick: impl FnMut(usize, [f64; 3]) -> bool) -> Result<CohesiveMesh, Error> {
+    insert_with(mesh, &mesh.facets()?, pick)
+}
+
+/// [`insert_where`] with the mesh's facets ([`TetMesh::facets`]) already
+/// paired, for callers that insert into the same mesh many times.
+pub fn insert_with(
     mesh: &TetMesh,
+    facets: &Facets,
     mut pick: impl FnMut(usize, [f64; 3]) -> bool,
 ) -> Result<CohesiveMesh, Error> {
     if mesh.tags.len() != mesh.tets.len() {
@@ -171,7 +178,6 @@ pub fn insert_where(
             reason: format!("{n_tet} tets is too many for 32-bit node ids after splitting"),
         });
     }
-    let facets = mesh.facets()?;
     for (t, tet) in mesh.tets.iter().enumerate() {
         check_tet_volume(t, *tet, mesh.tet_points(t))?;
     }

@@ -56,6 +56,7 @@ impl<T: Real> Model<T> {
             weight: &c.weight,
             strength: &c.strength,
             limit2: &c.limit2,
+            initial: &c.initial,
             integration,
         };
         // Disjoint slices per part: node forces, slots, and the states and
@@ -446,6 +447,7 @@ struct CohesiveArrays<'a, T> {
     weight: &'a [T],
     strength: &'a [T],
     limit2: &'a [T],
+    initial: &'a [[T; 3]],
     integration: Rule,
 }
 
@@ -463,7 +465,8 @@ impl<'a, T: Real> CohesiveArrays<'a, T> {
             strength: &self.strength[POINTS * r.start..POINTS * r.end],
             state,
             elastic,
-            limit2: &self.limit2[r],
+            limit2: &self.limit2[r.clone()],
+            initial: self.initial.get(r).unwrap_or(&[]),
             integration: self.integration,
         }
     }

@@ -296,6 +296,7 @@ pub fn group_cohesive(
         elastic: vec![true; m],
         limit2: Vec::with_capacity(m),
         source: order.clone(),
+        initial: Vec::new(),
         integration: spec.integration,
     };
     let mut counts = vec![0usize; 2 * n_parts];

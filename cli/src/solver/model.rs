@@ -141,6 +141,7 @@ impl Model<f64> {
             elastic,
             limit2,
             source: c.source.clone(),
+            initial: c.initial.iter().map(|t| t.map(to)).collect(),
             integration: c.integration,
         };
         let extrinsic = match &self.extrinsic {
@@ -230,6 +231,7 @@ impl<T: Real> Model<T> {
             + bytes(&c.elastic)
             + bytes(&c.limit2)
             + bytes(&c.source)
+            + bytes(&c.initial)
             + self.faces.as_ref().map_or(0, |f| f.memory_bytes())
     }
 

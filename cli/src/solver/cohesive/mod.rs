@@ -112,6 +112,11 @@ pub struct Cohesive<T = f64> {
     pub limit2: Vec<T>,
     /// Index of each element in the mesh's cohesive list.
     pub source: Vec<u32>,
+    /// Extrinsic elements only (else empty): the traction (MPa, global
+    /// frame) an element carries from its insertion until it first opens,
+    /// the bulk traction on the facet scaled to the facet's strength
+    /// ([`crate::solver::extrinsic`]).
+    pub initial: Vec<[T; 3]>,
     /// Rule.
     pub integration: Rule,
 }
@@ -295,10 +300,27 @@ pub fn forces_by<T: Real, const B: usize>(
                 }
                 PointLaw::Extrinsic(law) => {
                     for p in 0..q {
-                        let up = law.update(input.strength[p], &input.old[p], &input.opening[p]);
+                        let o = &input.opening[p];
+                        let up = law.update(input.strength[p], &input.old[p], o);
                         output.new[p] = up.state;
                         output.traction[p] = up.traction;
                         counts.rejected += usize::from(up.status != PointStatus::Ok);
+                        // Not yet opened (and not closed): the traction of
+                        // its insertion, so that the facet takes over the
+                        // bulk's load without a gap.
+                        let k = p / POINTS;
+                        if up.status == PointStatus::Ok
+                            && !(up.state.max_opening > T::ZERO)
+                            && !(o.normal < T::ZERO)
+                            && let Some(t0) = chunk.initial.get(slow[k])
+                        {
+                            let f = &frames[k];
+                            output.traction[p] = Traction {
+                                normal: dot(*t0, f.n),
+                                shear1: dot(*t0, f.t1),
+                                shear2: dot(*t0, f.t2),
+                            };
+                        }
                     }
                 }
             }
@@ -401,6 +423,9 @@ pub struct CohesiveChunk<'a, T = f64> {
     pub elastic: &'a mut [bool],
     /// Fast-path limits (see [`Cohesive::limit2`]).
     pub limit2: &'a [T],
+    /// Initial tractions of extrinsic elements (see [`Cohesive::initial`];
+    /// empty for intrinsic ones).
+    pub initial: &'a [[T; 3]],
     /// Rule.
     pub integration: Rule,
 }
@@ -420,6 +445,7 @@ mod tests {
             elastic: vec![true],
             limit2: vec![(440.0f64 / 4.6e7).powi(2)],
             source: vec![0],
+            initial: Vec::new(),
             integration,
         }
     }
@@ -444,6 +470,7 @@ mod tests {
             state: &mut c.state,
             elastic: &mut c.elastic,
             limit2: &c.limit2,
+            initial: &[],
             integration: c.integration,
         };
         let (e, _) = forces(

@@ -18,6 +18,17 @@ use crate::solver::solid;
 /// magnitude of the shear part (in `shear1`; `shear2` = 0). The effective
 /// traction of the criterion needs only these two.
 pub fn facet_traction(a: &[f64; 6], b: &[f64; 6], n: [f64; 3]) -> Traction<f64> {
+    let (normal, shear) = mean_traction(a, b, n);
+    Traction {
+        normal,
+        shear1: dot(shear, shear).sqrt(),
+        shear2: 0.0,
+    }
+}
+
+/// The mean-stress traction of [`facet_traction`] as its normal part
+/// `t . n` and its shear vector `t - (t . n) n`.
+fn mean_traction(a: &[f64; 6], b: &[f64; 6], n: [f64; 3]) -> (f64, [f64; 3]) {
     let s: [f64; 6] = [0, 1, 2, 3, 4, 5].map(|k| 0.5 * (a[k] + b[k]));
     let t = [
         s[0] * n[0] + s[5] * n[1] + s[4] * n[2],
@@ -25,12 +36,7 @@ pub fn facet_traction(a: &[f64; 6], b: &[f64; 6], n: [f64; 3]) -> Traction<f64> 
         s[4] * n[0] + s[3] * n[1] + s[2] * n[2],
     ];
     let normal = dot(t, n);
-    let shear = [0, 1, 2].map(|i| t[i] - normal * n[i]);
-    Traction {
-        normal,
-        shear1: dot(shear, shear).sqrt(),
-        shear2: 0.0,
-    }
+    (normal, [0, 1, 2].map(|i| t[i] - normal * n[i]))
 }
 
 /// The squared Frobenius norm of a symmetric tensor in Voigt order.
@@ -111,6 +117,33 @@ impl Extrinsic {
                 .filter_map(check)
                 .collect()
         }
+    }
+
+    /// Extrinsic insertion (docs/theory.md#extrinsic-insertion): the
+    /// traction (MPa, global frame) candidate `k` carries from its
+    /// insertion until it first opens, from the stresses of the last
+    /// check: the bulk traction `t = sigma n` without its compressive
+    /// normal part, `<t_n> n + t_s`, scaled to the effective traction of
+    /// the facet's strength (the law's envelope at zero opening); zero if
+    /// that part is zero.
+    pub(super) fn insertion_traction(&self, k: usize) -> [f64; 3] {
+        let c = &self.candidates[k];
+        let [a, b] = c.tets.map(|t| t as usize);
+        let (Some(sa), Some(sb)) = (self.stress.get(a), self.stress.get(b)) else {
+            return [0.0; 3];
+        };
+        let n = c.normal;
+        let (tn, shear) = mean_traction(sa, sb, n);
+        let effective = self.law.effective_traction(&Traction {
+            normal: tn,
+            shear1: dot(shear, shear).sqrt(),
+            shear2: 0.0,
+        });
+        if !(effective > 0.0 && effective.is_finite()) {
+            return [0.0; 3];
+        }
+        let scale = self.strength[k] / effective;
+        [0, 1, 2].map(|i| scale * (tn.max(0.0) * n[i] + shear[i]))
     }
 
     /// What the inserted facets that can open (some node pair split) say

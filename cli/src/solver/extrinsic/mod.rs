@@ -15,6 +15,7 @@
 
 mod criterion;
 mod split;
+mod topology;
 
 use hfdem_kernel::{CohesiveLaw, ExtrinsicLaw, Real};
 
@@ -22,8 +23,9 @@ use super::cohesive::Rule;
 use super::model::Model;
 use super::solid::Elastic;
 use crate::Error;
-use crate::insertion::{CohesiveElement, CohesiveMesh, Region, insert_where};
-use crate::mesh::TetMesh;
+use crate::insertion::{CohesiveElement, CohesiveMesh, Region, insert_with};
+use crate::mesh::{Facets, TetMesh};
+use topology::Stars;
 
 pub use criterion::facet_traction;
 
@@ -52,6 +54,8 @@ struct Candidate {
     interior: u32,
     /// Tets A and B.
     tets: [u32; 2],
+    /// Tet A and its local face.
+    face: (u32, u8),
     /// Reference unit normal from A to B.
     normal: [f64; 3],
 }
@@ -65,8 +69,15 @@ pub struct InsertionReport {
     pub inserted: usize,
     /// Steps in which some facet was inserted.
     pub events: usize,
+    /// Of those, the steps whose insertions split a node and rebuilt the
+    /// model (the others' elements join at the next rebuild: until a node
+    /// splits their jumps are zero).
+    pub rebuilds: usize,
     /// Step of the first insertion (0: none).
     pub first_step: u64,
+    /// Wall time from the first step to the first insertion (s): the
+    /// loop on the conforming mesh.
+    pub seconds_to_first: f64,
     /// Nodes of the conforming mesh the run started on.
     pub nodes_at_start: usize,
     /// Wall time spent checking the criterion (s).
@@ -103,6 +114,10 @@ pub struct StepInsertions {
 #[derive(Debug, Clone)]
 pub struct Extrinsic {
     mesh: TetMesh,
+    /// Its facets, paired once.
+    facets: Facets,
+    /// Its vertex stars: which insertions split a node.
+    stars: Stars,
     candidates: Vec<Candidate>,
     strength: Vec<f64>,
     inserted: Vec<bool>,
@@ -118,6 +133,8 @@ pub struct Extrinsic {
     elastic: Elastic,
     integration: Rule,
     steps: u64,
+    /// When the first step began.
+    started: Option<std::time::Instant>,
     report: InsertionReport,
 }
 
@@ -147,8 +164,9 @@ impl Extrinsic {
             reason: format!("the extrinsic law refuses these parameters: {e}"),
         })?;
         // The interior index of each candidate, in the insertion's order.
+        let facets = mesh.facets()?;
         let mut interior = Vec::with_capacity(candidates.cohesive.len());
-        let conforming = insert_where(mesh, |i, centroid| {
+        let conforming = insert_with(mesh, &facets, |i, centroid| {
             if spec.region.contains(centroid) {
                 interior.push(i as u32);
             }
@@ -170,10 +188,22 @@ impl Extrinsic {
             .map(|(i, c): (&u32, &CohesiveElement)| Candidate {
                 interior: *i,
                 tets: c.tets,
+                face: (c.tets[0], c.faces[0]),
                 normal: c.normal,
             })
             .collect();
+        let mut candidate_of = vec![u32::MAX; facets.interior.len()];
+        for (k, i) in interior.iter().enumerate() {
+            candidate_of[*i as usize] = k as u32;
+        }
+        let pairs: Vec<([u32; 2], [u8; 2])> = facets
+            .interior
+            .iter()
+            .map(|(a, b)| ([a.tet, b.tet], [a.face, b.face]))
+            .collect();
         let x = Extrinsic {
+            stars: Stars::new(mesh, &pairs, &candidate_of),
+            facets,
             mesh: mesh.clone(),
             inserted: vec![false; candidates.len()],
             report: InsertionReport {
@@ -191,6 +221,7 @@ impl Extrinsic {
             elastic: spec.elastic,
             integration: spec.integration,
             steps: 0,
+            started: None,
         };
         let model = x.model_of(&conforming, &[])?;
         Ok((x, model))
@@ -203,16 +234,31 @@ impl Extrinsic {
     pub fn step<T: Real>(&mut self, model: &mut Model<T>) -> Result<StepInsertions, Error> {
         self.steps += 1;
         let t = std::time::Instant::now();
+        self.started.get_or_insert(t);
         let due = self.due(model);
         self.report.criterion_seconds += t.elapsed().as_secs_f64();
         if !due.is_empty() {
             let t = std::time::Instant::now();
-            self.insert(model, &due)?;
+            for k in &due {
+                self.inserted[*k as usize] = true;
+            }
+            self.weakest_intact = self
+                .strength
+                .iter()
+                .zip(&self.inserted)
+                .filter(|(_, i)| !**i)
+                .fold(f64::INFINITY, |m, (s, _)| m.min(*s));
+            let faces: Vec<(u32, u8)> = due.iter().map(|k| self.candidates[*k as usize].face).collect();
+            if self.stars.splits(&self.mesh, &faces, &self.inserted) {
+                self.rebuild(model)?;
+                self.report.rebuilds += 1;
+            }
             self.report.split_seconds += t.elapsed().as_secs_f64();
             self.report.events += 1;
             self.report.inserted += due.len();
             if self.report.first_step == 0 {
                 self.report.first_step = self.steps;
+                self.report.seconds_to_first = self.started.map_or(0.0, |t0| t0.elapsed().as_secs_f64());
             }
         }
         let (active, contact) = self.activity(model);
@@ -246,7 +292,7 @@ impl Extrinsic {
     /// inserted facet once `d_max` exceeds `s/K1`
     /// (docs/theory.md#extrinsic-insertion).
     pub fn bounded_critical_step(&self) -> Result<f64, Error> {
-        let all = insert_where(&self.mesh, |i, _| {
+        let all = insert_with(&self.mesh, &self.facets, |i, _| {
             self.candidates
                 .binary_search_by_key(&(i as u32), |c| c.interior)
                 .is_ok()

@@ -2,7 +2,7 @@
 //! (docs/theory.md#extrinsic-insertion): the model rebuilt on the mesh
 //! with the inserted facets, its state carried over.
 //!
-//! The split mesh comes from [`crate::insertion::insert_where`]: the
+//! The split mesh comes from [`crate::insertion::insert_with`]: the
 //! corners of the tets are joined across every facet not inserted, and
 //! each class is a node, so a node is duplicated exactly where the tets
 //! around it are disconnected through cracked facets. Every node of the
@@ -17,7 +17,7 @@ use hfdem_kernel::{CohesiveState, Real};
 
 use super::Extrinsic;
 use crate::Error;
-use crate::insertion::{CohesiveMesh, insert_where};
+use crate::insertion::{CohesiveMesh, insert_with};
 use crate::solver::ModelSpec;
 use crate::solver::cohesive::POINTS;
 use crate::solver::model::Model;
@@ -48,20 +48,11 @@ impl Extrinsic {
         Ok(model)
     }
 
-    /// Inserts the candidates `due` (in order, none inserted yet) into
-    /// `model`: the model rebuilt on the split mesh in `T`, with the
-    /// displacements, velocities, flags, cohesive states and contributors
-    /// of the old one carried over (see the module docs).
-    pub(super) fn insert<T: Real>(&mut self, model: &mut Model<T>, due: &[u32]) -> Result<(), Error> {
-        for k in due {
-            self.inserted[*k as usize] = true;
-        }
-        self.weakest_intact = self
-            .strength
-            .iter()
-            .zip(&self.inserted)
-            .filter(|(_, i)| !**i)
-            .fold(f64::INFINITY, |m, (s, _)| m.min(*s));
+    /// Rebuilds `model` with every inserted candidate: the model of the
+    /// split mesh in `T`, with the displacements, velocities, flags,
+    /// cohesive states and contributors of the old one carried over (see
+    /// the module docs).
+    pub(super) fn rebuild<T: Real>(&mut self, model: &mut Model<T>) -> Result<(), Error> {
         let interior = self.candidates.last().map_or(0, |c| c.interior as usize + 1);
         let mut by_interior = vec![false; interior];
         let mut ids = Vec::new();
@@ -71,7 +62,7 @@ impl Extrinsic {
                 ids.push(k as u32);
             }
         }
-        let cmesh = insert_where(&self.mesh, |i, _| by_interior.get(i).copied().unwrap_or(false))?;
+        let cmesh = insert_with(&self.mesh, &self.facets, |i, _| by_interior.get(i).copied().unwrap_or(false))?;
         let mut new: Model<T> = self.model_of(&cmesh, &ids)?.cast::<T>()?;
         // Nodes: each new node from the old node of any of its corners.
         let mut flags = vec![0u8; new.x0.len()];
@@ -98,6 +89,24 @@ impl Extrinsic {
                 _ => states.fill(CohesiveState::default()),
             }
         }
+        // Elements not yet opened carry the traction of their insertion.
+        let c = &mut new.cohesive;
+        c.initial = c
+            .source
+            .iter()
+            .enumerate()
+            .map(|(e, id)| {
+                let fresh = c.state[POINTS * e..POINTS * (e + 1)]
+                    .iter()
+                    .all(|s| !(s.max_opening > T::ZERO));
+                let t = if fresh {
+                    self.insertion_traction(*id as usize)
+                } else {
+                    [0.0; 3]
+                };
+                t.map(T::from_f64)
+            })
+            .collect();
         new.contributors = model.contributors.clone();
         *model = new;
         Ok(())

@@ -268,6 +268,7 @@ fn slow_element<'a, T: Real>(
         state,
         elastic,
         limit2: &c.limit2[e..e + 1],
+        initial: &[],
         integration: Rule::Nodal,
     };
     let (en, counts) = cohesive::forces_by::<T, 1>(
