@@ -154,7 +154,10 @@ pub fn insert(mesh: &TetMesh, region: &Region) -> Result<CohesiveMesh, Error> {
 /// facet's index in that order and its centroid. Extrinsic insertion
 /// ([`crate::solver::extrinsic`]) rebuilds the split mesh this way each
 /// time facets crack.
-pub fn insert_where(mesh: &TetMesh, pick: impl FnMut(usize, [f64; 3]) -> bool) -> Result<CohesiveMesh, Error> {
+pub fn insert_where(
+    mesh: &TetMesh,
+    pick: impl FnMut(usize, [f64; 3]) -> bool,
+) -> Result<CohesiveMesh, Error> {
     insert_with(mesh, &mesh.facets()?, pick)
 }
 

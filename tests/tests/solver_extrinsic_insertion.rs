@@ -225,6 +225,7 @@ fn facet_inserts_in_the_step_its_traction_reaches_its_strength() {
             let (tn, ts) = normal_and_shear(&mean, c.normal);
             worst_own = worst_own.max((ellipse(tn, ts, law.beta()) - teff[k]).abs() / s);
         }
+        let rebuilds_before = x.report().rebuilds;
         let done = x.step(&mut model).unwrap();
         let after = x.inserted();
         for k in 0..n {
@@ -254,7 +255,15 @@ fn facet_inserts_in_the_step_its_traction_reaches_its_strength() {
             }
         }
         assert_eq!(done.inserted, due.iter().filter(|d| **d).count());
-        assert_eq!(model.cohesive.len(), after.iter().filter(|i| **i).count());
+        // Elements join at a rebuild (an insertion that splits a node);
+        // until then a cracked facet's jump would be zero.
+        let rebuilt = x.report().rebuilds > rebuilds_before;
+        let cracked = after.iter().filter(|i| **i).count();
+        if rebuilt {
+            assert_eq!(model.cohesive.len(), cracked);
+        } else {
+            assert!(model.cohesive.len() <= cracked);
+        }
         prev_teff = teff;
         model.compute_forces(false);
         nominal_prev = model.force_z(&model.top) / (lx * ly);
@@ -609,6 +618,7 @@ fn random_insertions(spec: &BoxSpec, seed: u64) -> Splits {
         model.advance(dt, v0);
         let old = model.clone();
         let before = x.inserted().to_vec();
+        let rebuilds_before = x.report().rebuilds;
         let done = x.step(&mut model).unwrap();
         let new_ids: Vec<usize> = (0..nc).filter(|k| x.inserted()[*k] && !before[*k]).collect();
         assert_eq!(done.inserted, new_ids.len());
@@ -689,7 +699,14 @@ fn random_insertions(spec: &BoxSpec, seed: u64) -> Splits {
                 out.wrong_source += 1;
             }
         }
-        assert_eq!(model.cohesive.len(), x.inserted().iter().filter(|i| **i).count());
+        // Elements join at a rebuild (an insertion that splits a node):
+        // without one, the model is unchanged.
+        if x.report().rebuilds > rebuilds_before {
+            assert_eq!(model.cohesive.len(), x.inserted().iter().filter(|i| **i).count());
+        } else {
+            assert_eq!(model.x0.len(), old.x0.len());
+            assert_eq!(model.cohesive.len(), old.cohesive.len());
+        }
         // The states of the facets inserted before stay on their facets.
         for e in 0..old.cohesive.len() {
             let f = element_of[facet_of(&old, e)];

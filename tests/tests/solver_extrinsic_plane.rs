@@ -16,10 +16,12 @@
 //!
 //! Boundary conditions: the solver's (bottom u_z = 0 with two pins, top
 //! v_z = v0 = 100 mm/s): quasi-static, as in `solver_cohesive_plane.rs`.
-//! Step: 0.9 x the critical step of the conforming model (power iteration)
-//! until the first insertion, then 0.9 x `Extrinsic::bounded_critical_step`
-//! (every candidate with its penalty), switched with `Model::change_step`
-//! after the forces of the insertion step, as the run does.
+//! Step: the run's rule (`run::Cracking`): 0.9 x the critical step of the
+//! conforming model (power iteration) while no inserted facet can act,
+//! 0.9 x `Extrinsic::bounded_critical_step` (every candidate with its
+//! penalty) while one is active, `time.young_fraction` (0.25) of that
+//! while one is young (opened less than s/K1), switched with
+//! `Model::change_step` after the forces of the step that decides it.
 //!
 //! Expected: all 32 facets inserted; every plane node split once (the
 //! model gains 25 nodes); at the end (every point failed, then 3000 steps
@@ -28,8 +30,10 @@
 //! 1.6e-3 N mm: the extrinsic law dissipates exactly G(f) on a proportional
 //! path whatever the step (docs/theory.md#extrinsic-law), and the shear
 //! share of the opening is small here (the two halves contract alike:
-//! the kernel's counter gives 1.005 G1c A at this step, 1.00005 at 1/8 of
-//! it). Tolerance 1 % (`tests/reference/solver_extrinsic_plane.json`,
+//! the kernel's counter gives 1.002 G1c A). Without the young-facet
+//! fraction (0.9 x the bounded step throughout) the account gave 0.847
+//! G1c A: the unloading secant of a facet opened less than s/K1 is stiffer
+//! than the penalty the bounded step resolves. Tolerance 1 % (`tests/reference/solver_extrinsic_plane.json`,
 //! with the measured values), as for the intrinsic plane: a share of the
 //! account lost or created at the insertion step (a kinetic or elastic
 //! energy not carried over by the split, a traction jump or an impulse at
@@ -41,6 +45,7 @@
 
 use hfdem::insertion::{Region, insert};
 use hfdem::mesh::{BoxMethod, BoxSpec, box_mesh};
+use hfdem::run::Cracking;
 use hfdem::scene::Scene;
 use hfdem::solver::cohesive::Rule;
 use hfdem::solver::extrinsic::{Extrinsic, ExtrinsicSpec};
@@ -97,7 +102,7 @@ fn one_extrinsic_plane_dissipates_g1c_area() {
         integration: Rule::Nodal,
         region,
     };
-    let (mut x, mut model) = Extrinsic::start(&mesh, &candidates, spec).unwrap();
+    let (x, mut model) = Extrinsic::start(&mesh, &candidates, spec).unwrap();
     let nodes_at_start = model.x0.len();
     assert_eq!(model.cohesive.len(), 0, "the run starts conforming");
     assert_eq!(x.report().nodes_at_start, nodes_at_start);
@@ -117,28 +122,26 @@ fn one_extrinsic_plane_dissipates_g1c_area() {
     let mut extra = 0u64;
     // One explicit step as the run takes it: move, insert, forces, work;
     // at the first insertion the step is cut after its forces.
+    let mut cracking = Cracking::new(x, 0.9, scene.time.young_fraction);
     let mut step = |model: &mut hfdem::solver::Model, dt: &mut f64, steps: &mut u64| {
         model.advance(*dt, v0);
         *steps += 1;
-        let done = x.step(model).unwrap();
+        let inserted_before = cracking.report().inserted;
+        let next = cracking.step(model, *dt).unwrap();
         let (_, bad) = model.compute_forces(false);
         rejected += bad;
         let reaction = model.force_z(&model.top);
+        // The work of this step's move, taken with its own step.
         work += 0.5 * (reaction + reaction_prev) * v0 * *dt;
         reaction_prev = reaction;
         peak = peak.max(reaction / area);
-        if done.inserted > 0 {
+        if cracking.report().inserted > inserted_before {
             last_insertion = *steps;
-            if first.is_none() {
-                first = Some(*steps);
-                let bounded = 0.9 * x.bounded_critical_step().unwrap();
-                assert!(
-                    bounded < *dt,
-                    "the penalty bounds the step: {bounded:e} vs {dt:e}"
-                );
-                model.change_step(*dt, bounded);
-                *dt = bounded;
-            }
+            first.get_or_insert(*steps);
+        }
+        if let Some(next) = next {
+            model.change_step(*dt, next);
+            *dt = next;
         }
     };
     while steps < 200_000 {
@@ -155,7 +158,7 @@ fn one_extrinsic_plane_dissipates_g1c_area() {
         step(&mut model, &mut dt, &mut steps);
         extra += 1;
     }
-    let report = x.report();
+    let report = cracking.report();
     let (mut energy, bad) = model.compute_forces(true);
     rejected += bad;
     energy.kinetic = model.kinetic(dt);
@@ -163,12 +166,15 @@ fn one_extrinsic_plane_dissipates_g1c_area() {
     let g1c_area = g1c * area;
     let first = first.unwrap();
     println!(
-        "{n} candidates, area {area:.4} mm^2; dt {dt_bulk:.3e} s (bulk), then {dt:.3e} s (bounded); \
+        "{n} candidates, area {area:.4} mm^2; dt {dt_bulk:.3e} s (bulk), bounded critical {:.3e} s, {} bounded steps of which {} young; \
          {} inserted in {} step(s), steps {first}..={last_insertion}; all failed at step {failed_at}, \
          +{extra} steps; nodes {nodes_at_start} -> {}; W_ext {work:.6e}, tets {:.3e}, cohesive {:.3e}, \
          kinetic {:.3e}, dissipated (kernel) {:.6e} N mm; (W - stored - kinetic)/(G1c A) = {:.6}, \
          kernel dissipated/(G1c A) = {:.6}; peak mean traction {peak:.3} MPa = {:.5} sigma_0; \
          {rejected} rejected; {:.2} s",
+        report.bounded_critical_step,
+        report.bounded_steps,
+        report.young_steps,
         report.inserted,
         report.events,
         model.x0.len(),
@@ -183,7 +189,7 @@ fn one_extrinsic_plane_dissipates_g1c_area() {
     );
     assert_eq!(report.candidates, n);
     assert_eq!(report.inserted, n, "every candidate inserted");
-    assert!(x.inserted().iter().all(|i| *i));
+    assert!(cracking.extrinsic().inserted().iter().all(|i| *i));
     assert_eq!(report.first_step, first);
     assert_eq!(model.cohesive.len(), n);
     let plane_nodes = ((lx / h).round() as usize + 1) * ((ly / h).round() as usize + 1);

@@ -29,7 +29,7 @@
 
 use hfdem::insertion::insert;
 use hfdem::output::rows_csv;
-use hfdem::run::{Quiet, build_extrinsic, run, scene_mesh, time_step};
+use hfdem::run::{Cracking, Quiet, build_extrinsic, run, scene_mesh, time_step};
 use hfdem::scene::{Insertion, Precision, Scene};
 use hfdem::solver::PART_TETS;
 
@@ -62,27 +62,25 @@ fn inserted_elements_sit_on_their_facets_in_a_multi_part_model() {
     let scene = scene(Precision::F64);
     let mesh = scene_mesh(&scene).unwrap();
     let candidates = insert(&mesh, &scene.cohesive.region).unwrap();
-    let (mut x, mut model, _, _) = build_extrinsic(&scene, &mesh, &candidates).unwrap();
+    let (x, mut model, _, _) = build_extrinsic(&scene, &mesh, &candidates).unwrap();
     let mut dt = time_step(&scene, &model).dt;
     let v0 = scene.loading.velocity;
     model.compute_forces(false);
-    // The run's step (see `run/stepper.rs`), up to a few dozen insertions.
+    // The run's step (see `run/stepper.rs`) until a few dozen elements
+    // joined the model (at the rebuilds).
+    let mut cracking = Cracking::new(x, scene.time.safety, scene.time.young_fraction);
     let mut steps = 0;
-    let mut bounded = false;
-    while x.report().inserted < 30 && steps < 2000 {
+    while model.cohesive.len() < 30 && steps < 4000 {
         model.advance(dt, v0);
         steps += 1;
-        let done = x.step(&mut model).unwrap();
+        let next = cracking.step(&mut model, dt).unwrap();
         model.compute_forces(false);
-        if !bounded && (done.inserted > 0 || done.contact) {
-            bounded = true;
-            let b = scene.time.safety * x.bounded_critical_step().unwrap();
-            if b < dt {
-                model.change_step(dt, b);
-                dt = b;
-            }
+        if let Some(next) = next {
+            model.change_step(dt, next);
+            dt = next;
         }
     }
+    let x = cracking.extrinsic();
     let c = &model.cohesive;
     let centroid = |p: [[f64; 3]; 3]| [0, 1, 2].map(|i| (p[0][i] + p[1][i] + p[2][i]) / 3.0);
     let elsewhere: Vec<usize> = (0..c.len())

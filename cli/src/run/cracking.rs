@@ -10,14 +10,18 @@ use crate::solver::Model;
 use crate::solver::extrinsic::{Extrinsic, InsertionReport};
 
 /// Extrinsic insertion over a run, with the step rule it needs: the
-/// bulk step while no inserted facet can act, the step bounded by the
+/// bulk step while no inserted facet can act; the step bounded by the
 /// inserted facets ([`Extrinsic::bounded_critical_step`], computed once)
-/// while some facet that can open is active or closed.
+/// while some facet that can open is active or closed; a fraction of it
+/// while some such facet is young (docs/theory.md#extrinsic-insertion).
 #[derive(Debug, Clone)]
 pub struct Cracking {
     extrinsic: Extrinsic,
     /// The fraction of the critical step the run uses (`time.safety`).
     safety: f64,
+    /// The fraction of the bounded step while a facet is young
+    /// (`time.young_fraction`).
+    young_fraction: f64,
     /// The step of the conforming model (s), set at the first step.
     bulk: Option<f64>,
     /// The bounded step (s), once computed.
@@ -28,11 +32,12 @@ pub struct Cracking {
 
 impl Cracking {
     /// Insertion by `extrinsic`, the step a fraction `safety` of the
-    /// critical one.
-    pub fn new(extrinsic: Extrinsic, safety: f64) -> Self {
+    /// critical one, and `young_fraction` of that while a facet is young.
+    pub fn new(extrinsic: Extrinsic, safety: f64, young_fraction: f64) -> Self {
         Cracking {
             extrinsic,
             safety,
+            young_fraction,
             bulk: None,
             bounded: None,
             critical: 0.0,
@@ -41,14 +46,14 @@ impl Cracking {
 
     /// Inserts the facets due at the model's displacements, and says which
     /// step comes next: `Some` new step (s) if it changes from `dt`, to
-    /// the bounded one (inserted facets active or closed) or back to the
-    /// bulk one (none).
+    /// the bounded one (inserted facets active or closed), a fraction of
+    /// it (a facet young) or back to the bulk one (none).
     pub fn step<T: Real>(&mut self, model: &mut Model<T>, dt: f64) -> Result<Option<f64>, Error> {
         let bulk = *self.bulk.get_or_insert(dt);
         let done = self.extrinsic.step(model)?;
         let bounded = done.active || done.contact;
         let next = if bounded {
-            match self.bounded {
+            let b = match self.bounded {
                 Some(b) => b,
                 None => {
                     self.critical = self.extrinsic.bounded_critical_step()?;
@@ -56,17 +61,24 @@ impl Cracking {
                     self.bounded = Some(b);
                     b
                 }
-            }
+            };
+            if done.young { self.young_fraction * b } else { b }
         } else {
             bulk
         };
         let changed = next != dt;
-        self.extrinsic.record_step(bounded, changed, self.critical);
+        self.extrinsic
+            .record_step(bounded, done.young, changed, self.critical);
         Ok(changed.then_some(next))
     }
 
     /// What insertion did.
     pub fn report(&self) -> InsertionReport {
         self.extrinsic.report()
+    }
+
+    /// The insertion it drives.
+    pub fn extrinsic(&self) -> &Extrinsic {
+        &self.extrinsic
     }
 }

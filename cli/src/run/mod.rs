@@ -25,6 +25,7 @@ mod summary;
 
 use hfdem_kernel::Real;
 
+pub use self::cracking::Cracking;
 pub use self::loading::{DAMAGE_CHECK, SlowDown};
 pub use self::progress::{Progress, Quiet};
 pub use self::setup::{
@@ -35,7 +36,6 @@ pub use self::stop::StopReason;
 pub(crate) use self::summary::fixture::example as summary_example;
 pub use self::summary::{Crack, Summary};
 
-use self::cracking::Cracking;
 use self::damage::count_damage;
 use self::explicit_loop::explicit_loop;
 use self::fracture::FractureStats;
@@ -126,7 +126,7 @@ fn simulate<T: Real>(
     let criteria = StopCriteria::new(&scene.loading, &cmesh, area);
     let loading = Loading::new(drive(scene, &model), lz);
     let sample_strain = onset_strain / out.rows_per_onset_strain as f64;
-    let cracking = extrinsic.map(|x| Cracking::new(x, scene.time.safety));
+    let cracking = extrinsic.map(|x| Cracking::new(x, scene.time.safety, scene.time.young_fraction));
     let mut stepper = Stepper::start(&mut model, loading, ts.dt, sample_strain, cracking);
     let stop = {
         let mut observers: Vec<&mut dyn Observer<T>> = vec![&mut record];

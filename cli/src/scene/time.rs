@@ -28,6 +28,11 @@ pub struct TimeScene {
     /// by its square root; 1 = none. Quasi-statically it acts like loading
     /// sqrt(factor) times faster at the same number of steps.
     pub mass_scaling: f64,
+    /// Extrinsic insertion only: the fraction of the step bounded by the
+    /// inserted facets taken while a facet is young (its largest opening
+    /// below s/K1, where its unloading secant exceeds the penalty K1;
+    /// docs/theory.md#extrinsic-insertion). 0 < young_fraction <= 1.
+    pub young_fraction: f64,
 }
 
 impl Default for TimeScene {
@@ -37,6 +42,7 @@ impl Default for TimeScene {
             safety: 0.9,
             alpha: 0.1,
             mass_scaling: 1.0,
+            young_fraction: 0.25,
         }
     }
 }

@@ -90,6 +90,12 @@ impl Scene {
         }
         positive("time.alpha", t.alpha)?;
         positive("time.mass_scaling", t.mass_scaling)?;
+        if !(t.young_fraction > 0.0 && t.young_fraction <= 1.0) {
+            return Err(invalid(
+                "time.young_fraction",
+                format!("{} must lie in (0, 1]", t.young_fraction),
+            ));
+        }
         if self.output.rows_per_onset_strain == 0 {
             return Err(invalid("output.rows_per_onset_strain", "must be at least 1"));
         }

@@ -7,6 +7,7 @@ use rayon::prelude::*;
 
 use super::Extrinsic;
 use crate::mesh::dot;
+use crate::solver::cohesive::POINTS;
 use crate::solver::layout::{CHUNK, PARALLEL_PARTS};
 use crate::solver::model::Model;
 use crate::solver::solid;
@@ -147,28 +148,35 @@ impl Extrinsic {
     }
 
     /// What the inserted facets that can open (some node pair split) say
-    /// of the step: `(active, contact)`, some such facet is still active
-    /// (a point with D < 1), some is closed (the jump of a node pair
-    /// along the facet's reference normal is negative: the contact
-    /// penalty acts, failed or not).
-    pub(super) fn activity<T: Real>(&self, model: &Model<T>) -> (bool, bool) {
+    /// of the step: `(active, young, contact)`, some such facet is still
+    /// active (a point with D < 1), some is young (a point with D < 1 whose
+    /// largest opening is below `s/K1`, where its unloading secant
+    /// `s (1 - D)/d_max` exceeds the penalty), some is closed (the jump of
+    /// a node pair along the facet's reference normal is negative: the
+    /// contact penalty acts, failed or not).
+    pub(super) fn activity<T: Real>(&self, model: &Model<T>) -> (bool, bool, bool) {
         let c = &model.cohesive;
-        let (mut active, mut contact) = (false, false);
+        let k1 = self.law.params().normal_stiffness;
+        let (mut active, mut young, mut contact) = (false, false, false);
         for e in 0..c.len() {
             let nodes = c.nodes[e];
             if (0..3).all(|k| nodes[k] == nodes[3 + k]) {
                 continue;
             }
             active |= !c.failed(e);
+            let onset = self.strength[c.source[e] as usize] / k1;
+            young |= c.state[POINTS * e..POINTS * (e + 1)]
+                .iter()
+                .any(|s| s.damage.to_f64() < 1.0 && s.max_opening.to_f64() < onset);
             let n = self.candidates[c.source[e] as usize].normal;
             contact |= (0..3).any(|k| {
                 let (a, b) = (model.u[nodes[k] as usize], model.u[nodes[3 + k] as usize]);
                 dot([b[0] - a[0], b[1] - a[1], b[2] - a[2]], n) < 0.0
             });
-            if active && contact {
+            if active && young && contact {
                 break;
             }
         }
-        (active, contact)
+        (active, young, contact)
     }
 }

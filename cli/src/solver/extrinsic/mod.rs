@@ -87,8 +87,10 @@ pub struct InsertionReport {
     /// Step at which the step bound by the inserted facets first took
     /// over (0: never).
     pub bounded_step_from: u64,
-    /// Steps taken at the bounded step.
+    /// Steps taken at the bounded step (the young ones included).
     pub bounded_steps: u64,
+    /// Steps taken at the young-facet fraction of it.
+    pub young_steps: u64,
     /// Changes of step (to the bounded one and back).
     pub step_changes: u64,
     /// The critical step with the undamaged penalty on every candidate
@@ -105,6 +107,9 @@ pub struct StepInsertions {
     /// Some inserted facet that can open (a node pair split) has not
     /// failed: its secant and contact stiffness bound the step.
     pub active: bool,
+    /// Some inserted facet that can open is young: a point not failed whose
+    /// largest opening is below `s/K1` (its secant exceeds the penalty).
+    pub young: bool,
     /// Some inserted facet that can open is closed (normal opening < 0 at
     /// a node pair): the contact penalty bounds the step.
     pub contact: bool,
@@ -261,21 +266,23 @@ impl Extrinsic {
                 self.report.seconds_to_first = self.started.map_or(0.0, |t0| t0.elapsed().as_secs_f64());
             }
         }
-        let (active, contact) = self.activity(model);
+        let (active, young, contact) = self.activity(model);
         Ok(StepInsertions {
             inserted: due.len(),
             active,
+            young,
             contact,
         })
     }
 
     /// Records the step rule of this step: `bounded` (the step bound by
-    /// the inserted facets, of critical step `critical`, s) or not, and
-    /// whether the step changed.
-    pub fn record_step(&mut self, bounded: bool, changed: bool, critical: f64) {
+    /// the inserted facets, of critical step `critical`, s) or not, at its
+    /// `young` fraction or not, and whether the step changed.
+    pub fn record_step(&mut self, bounded: bool, young: bool, changed: bool, critical: f64) {
         let r = &mut self.report;
         if bounded {
             r.bounded_steps += 1;
+            r.young_steps += u64::from(young);
             if r.bounded_step_from == 0 {
                 r.bounded_step_from = self.steps;
                 r.bounded_critical_step = critical;

@@ -62,7 +62,9 @@ impl Extrinsic {
                 ids.push(k as u32);
             }
         }
-        let cmesh = insert_with(&self.mesh, &self.facets, |i, _| by_interior.get(i).copied().unwrap_or(false))?;
+        let cmesh = insert_with(&self.mesh, &self.facets, |i, _| {
+            by_interior.get(i).copied().unwrap_or(false)
+        })?;
         let mut new: Model<T> = self.model_of(&cmesh, &ids)?.cast::<T>()?;
         // Nodes: each new node from the old node of any of its corners.
         let mut flags = vec![0u8; new.x0.len()];
