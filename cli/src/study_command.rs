@@ -1,5 +1,6 @@
 //! `hfdem study`: the paper's ensembles (`mesh`, `weibull`), the speed
-//! against error sweep (`pareto`) and `merge` of sharded study folders.
+//! against error sweep (`pareto`), intrinsic against extrinsic cohesive
+//! elements (`insertion`) and `merge` of sharded study folders.
 //! The defaults are the paper's (v0 = 1 mm/s, 3 realizations, Cases 1-4,
 //! m0 = 9..13); every one is an option, so that a quick look can use a
 //! high v0, fewer realizations and Case 1.
@@ -8,6 +9,7 @@ use std::path::PathBuf;
 
 use crate::Error;
 use crate::scene::Scene;
+use crate::study::insertion::InsertionStudy;
 use crate::study::mesh::MeshStudy;
 use crate::study::pareto::ParetoStudy;
 use crate::study::weibull::WeibullStudy;
@@ -30,6 +32,9 @@ pub enum StudyKind {
     Weibull(WeibullArgs),
     /// Speed against error of the direct tension scene (Pareto front).
     Pareto(ParetoArgs),
+    /// Intrinsic against extrinsic cohesive elements (same facet strengths) and the conforming run, on Table 2 meshes.
+    #[command(mut_arg("realizations", |a| a.default_value("1")))]
+    Insertion(InsertionArgs),
     /// Merge the `runs/` of sharded study folders and write the outputs.
     Merge(MergeArgs),
 }
@@ -163,6 +168,17 @@ pub struct ParetoArgs {
     pub precision_v0: Vec<f64>,
 }
 
+/// Options of `hfdem study insertion` (one realization unless `--realizations`).
+#[derive(Debug, Clone, clap::Args)]
+pub struct InsertionArgs {
+    /// Common options.
+    #[command(flatten)]
+    pub common: CommonArgs,
+    /// Table 2 cases (`--cases 1 2` or `--cases 1,2`).
+    #[arg(long, num_args = 1.., value_delimiter = ',', default_values_t = [1u8, 2, 3, 4])]
+    pub cases: Vec<u8>,
+}
+
 /// Options of `hfdem study merge`.
 #[derive(Debug, Clone, clap::Args)]
 pub struct MergeArgs {
@@ -256,6 +272,14 @@ pub fn plan(kind: &StudyKind) -> Result<Option<(Plan, PathBuf, Execute)>, Error>
                 precision_velocities: a.precision_v0.clone(),
             }),
             a.common.out("study-pareto"),
+            a.common.how()?,
+        ),
+        StudyKind::Insertion(a) => (
+            Plan::Insertion(InsertionStudy {
+                ensemble: a.common.ensemble()?,
+                cases: a.cases.clone(),
+            }),
+            a.common.out("study-insertion"),
             a.common.how()?,
         ),
         StudyKind::Merge(_) => return Ok(None),

@@ -1,6 +1,7 @@
 //! Studies: ensembles of direct tension runs that reproduce the paper's
-//! figures (Section 3.1 mesh study, Section 3.2 Weibull study) and the
-//! speed-against-error sweep the paper could not show.
+//! figures (Section 3.1 mesh study, Section 3.2 Weibull study), the
+//! speed-against-error sweep the paper could not show and the comparison
+//! of intrinsic with extrinsic cohesive elements.
 //!
 //! A study is a [`Plan`] (what to run, with the base scene) turned into a
 //! list of [`RunSpec`]s, one per realization and setting. The engine
@@ -13,7 +14,7 @@
 //!   `runs/` folders of the shards and writes the study's outputs.
 //!
 //! Each kind of study turns the [`Record`]s into CSV + JSON data, PNG + SVG
-//! figures and a `report.md` ([`mesh`], [`weibull`], [`pareto`]).
+//! figures and a `report.md` ([`mesh`], [`weibull`], [`pareto`], [`insertion`]).
 //!
 //! The shared machinery, one file per concept: what a study runs
 //! (`spec.rs`: [`Ensemble`], [`RunSpec`], run ids), the study kinds
@@ -25,6 +26,7 @@
 //! (`data.rs`) and the pieces of its report (`report.rs`).
 
 pub mod figures;
+pub mod insertion;
 pub mod mesh;
 pub mod pareto;
 pub mod weibull;
@@ -46,7 +48,7 @@ pub use self::execution::{Execute, Execution, execute};
 pub use self::groups::{GroupStats, group_stats};
 pub use self::merge::merge;
 pub use self::plan::{Plan, read_plan};
-pub use self::record::{Measures, Record};
+pub use self::record::{InsertionMeasures, Measures, Record};
 pub use self::report::{group_table, report_header, signed_percent};
 pub use self::shard::Shard;
 pub use self::spec::{Ensemble, RunSpec, tag};

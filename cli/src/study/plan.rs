@@ -9,7 +9,7 @@ use super::data::write_data;
 use super::groups::group_stats;
 use super::record::Record;
 use super::spec::RunSpec;
-use super::{mesh, pareto, weibull};
+use super::{insertion, mesh, pareto, weibull};
 use crate::Error;
 
 /// The study folder's plan file.
@@ -26,6 +26,8 @@ pub enum Plan {
     Weibull(weibull::WeibullStudy),
     /// Speed against error of the direct tension scene.
     Pareto(pareto::ParetoStudy),
+    /// Intrinsic against extrinsic cohesive elements, with the conforming run, on Table 2 meshes.
+    Insertion(insertion::InsertionStudy),
 }
 
 impl Plan {
@@ -35,6 +37,7 @@ impl Plan {
             Plan::Mesh(s) => s.specs(dir),
             Plan::Weibull(s) => s.specs(dir),
             Plan::Pareto(s) => s.specs(dir),
+            Plan::Insertion(s) => s.specs(dir),
         }?;
         for s in &specs {
             s.scene.validate()?;
@@ -56,12 +59,13 @@ impl Plan {
             Plan::Mesh(s) => s.write_outputs(dir, specs, records, &stats),
             Plan::Weibull(s) => s.write_outputs(dir, specs, records, &stats),
             Plan::Pareto(s) => s.write_outputs(dir, specs, records, &stats),
+            Plan::Insertion(s) => s.write_outputs(dir, specs, records, &stats),
         }
     }
 
     /// True if a study folder planned as `old` can be resumed with this
     /// plan: every run both plans share has the same name and scene. For
-    /// mesh and Weibull studies the plans must be equal; a Pareto study
+    /// mesh, Weibull and insertion studies the plans must be equal; a Pareto study
     /// may add settings and seeds (its run names encode every knob except
     /// the base scene, the first seed, the reference and the ramp
     /// fraction, which must stay).
@@ -78,6 +82,7 @@ impl Plan {
             Plan::Mesh(_) => "mesh",
             Plan::Weibull(_) => "weibull",
             Plan::Pareto(_) => "pareto",
+            Plan::Insertion(_) => "insertion",
         }
     }
 }

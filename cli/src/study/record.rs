@@ -46,6 +46,27 @@ pub struct Measures {
     pub setup_seconds: f64,
     /// Loop wall time per tet per step (ns).
     pub ns_per_tet_step: f64,
+    /// With extrinsic insertion: what it did (absent in records of
+    /// intrinsic runs and in those written before it was kept).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub insertion: Option<InsertionMeasures>,
+}
+
+/// What a study keeps of an extrinsic run's insertion report.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub struct InsertionMeasures {
+    /// Candidate facets (interior facets of the region).
+    pub candidates: usize,
+    /// Facets inserted.
+    pub inserted: usize,
+    /// Steps in which some facet was inserted.
+    pub events: usize,
+    /// Step of the first insertion (0: none).
+    pub first_step: u64,
+    /// Nodes of the conforming mesh the run started on.
+    pub nodes_at_start: usize,
+    /// Nodes at the end, after splitting.
+    pub nodes: usize,
 }
 
 impl Measures {
@@ -74,6 +95,14 @@ impl Measures {
             loop_seconds: s.loop_seconds,
             setup_seconds: s.setup_seconds,
             ns_per_tet_step: s.ns_per_tet_step,
+            insertion: s.insertion.as_ref().map(|i| InsertionMeasures {
+                candidates: i.candidates,
+                inserted: i.inserted,
+                events: i.events,
+                first_step: i.first_step,
+                nodes_at_start: i.nodes_at_start,
+                nodes: s.nodes,
+            }),
         }
     }
 
@@ -167,5 +196,35 @@ mod tests {
         let old: serde_json::Value = serde_json::from_str(OLD_RESULT).unwrap();
         let keys = |v: &serde_json::Value| v.as_object().unwrap().keys().cloned().collect::<Vec<_>>();
         assert_eq!(keys(&now), keys(&old["measures"]));
+        assert_eq!(m.insertion, None);
+    }
+
+    #[test]
+    fn insertion_measures_round_trip_works() {
+        let mut s = summary_example();
+        s.nodes = 90;
+        s.insertion = Some(crate::solver::extrinsic::InsertionReport {
+            candidates: 100,
+            inserted: 7,
+            events: 3,
+            first_step: 1200,
+            nodes_at_start: 80,
+            ..Default::default()
+        });
+        let m = Measures::of(&s);
+        let i = m.insertion.unwrap();
+        assert_eq!(
+            (
+                i.candidates,
+                i.inserted,
+                i.events,
+                i.first_step,
+                i.nodes_at_start,
+                i.nodes
+            ),
+            (100, 7, 3, 1200, 80, 90)
+        );
+        let back: Measures = serde_json::from_str(&serde_json::to_string(&m).unwrap()).unwrap();
+        assert_eq!(back, m);
     }
 }
