@@ -149,12 +149,14 @@ impl Extrinsic {
 
     /// What the inserted facets that can open (some node pair split) say
     /// of the step: `(active, young, contact)`, some such facet is still
-    /// active (a point with D < 1), some is young (a point with D < 1 whose
-    /// largest opening is below `s/K1`, where its unloading secant
-    /// `s (1 - D)/d_max` exceeds the penalty), some is closed (the jump of
-    /// a node pair along the facet's reference normal is negative: the
-    /// contact penalty acts, failed or not).
-    pub(super) fn activity<T: Real>(&self, model: &Model<T>) -> (bool, bool, bool) {
+    /// active (a point with D < 1), some is young (not yet opened, or its
+    /// largest opening grew since the last step and is still below `s/K1`,
+    /// where its unloading secant `s (1 - D)/d_max` exceeds the penalty: a
+    /// facet about to open or opening for the first time; one whose
+    /// opening stopped there is not), some is
+    /// closed (the jump of a node pair along the facet's reference normal
+    /// is negative: the contact penalty acts, failed or not).
+    pub(super) fn activity<T: Real>(&mut self, model: &Model<T>) -> (bool, bool, bool) {
         let c = &model.cohesive;
         let k1 = self.law.params().normal_stiffness;
         let (mut active, mut young, mut contact) = (false, false, false);
@@ -164,18 +166,20 @@ impl Extrinsic {
                 continue;
             }
             active |= !c.failed(e);
-            let onset = self.strength[c.source[e] as usize] / k1;
-            young |= c.state[POINTS * e..POINTS * (e + 1)]
-                .iter()
-                .any(|s| s.damage.to_f64() < 1.0 && s.max_opening.to_f64() < onset);
+            let id = c.source[e] as usize;
+            let onset = self.strength[id] / k1;
+            let points = &c.state[POINTS * e..POINTS * (e + 1)];
+            let largest = points.iter().fold(0.0f64, |m, s| m.max(s.max_opening.to_f64()));
+            let last = core::mem::replace(&mut self.largest_opening[id], largest);
+            young |= (largest > last || !(largest > 0.0))
+                && points
+                    .iter()
+                    .any(|s| s.damage.to_f64() < 1.0 && s.max_opening.to_f64() < onset);
             let n = self.candidates[c.source[e] as usize].normal;
             contact |= (0..3).any(|k| {
                 let (a, b) = (model.u[nodes[k] as usize], model.u[nodes[3 + k] as usize]);
                 dot([b[0] - a[0], b[1] - a[1], b[2] - a[2]], n) < 0.0
             });
-            if active && young && contact {
-                break;
-            }
         }
         (active, young, contact)
     }

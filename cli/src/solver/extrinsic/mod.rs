@@ -130,6 +130,9 @@ pub struct Extrinsic {
     stress: Vec<[f64; 6]>,
     /// Their Frobenius norms (MPa; scratch).
     norm: Vec<f64>,
+    /// The largest opening of each inserted candidate's points at the
+    /// last step (mm).
+    largest_opening: Vec<f64>,
     /// The smallest strength of the intact candidates (MPa; infinite if
     /// none is left).
     weakest_intact: f64,
@@ -220,6 +223,7 @@ impl Extrinsic {
             strength: spec.strength.to_vec(),
             stress: Vec::new(),
             norm: Vec::new(),
+            largest_opening: vec![0.0; spec.strength.len()],
             weakest_intact: spec.strength.iter().copied().fold(f64::INFINITY, f64::min),
             law,
             intrinsic: spec.law,
