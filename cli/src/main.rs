@@ -24,7 +24,7 @@ enum Command {
     Strengths(hfdem::strengths_command::StrengthsArgs),
     /// Build or import a tetrahedral mesh and report its Table 2 statistics.
     Mesh(hfdem::mesh_command::MeshArgs),
-    /// The paper's studies (mesh, weibull), speed against error (pareto), merge of shards.
+    /// The paper's studies (mesh, weibull), speed against error (pareto), intrinsic against extrinsic insertion (insertion), merge of shards.
     Study(Box<hfdem::study_command::StudyArgs>),
 }
 
