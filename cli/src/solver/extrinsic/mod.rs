@@ -6,9 +6,10 @@
 //!
 //! Each step, before the forces: [`criterion`] computes every intact
 //! candidate facet's traction from the stresses of its two tets and lists
-//! the facets due, in facet order; [`split`] rebuilds the model with
-//! those facets inserted, the nodes split where the tets around them are
-//! now disconnected, every state carried over. The candidate facets are
+//! the facets due, in facet order; [`topology`] says whether they split a
+//! node; if so, [`split`] rebuilds the model with every cracked facet
+//! inserted, the nodes split where the tets around them are now
+//! disconnected, every state carried over. The candidate facets are
 //! those of the scene's region, in the order (and with the Eq. (8)
 //! strengths) of the intrinsic run's elements, so that the same seed gives
 //! both runs the same facet strengths.
@@ -238,8 +239,9 @@ impl Extrinsic {
 
     /// One step of insertion, at the current displacements and before the
     /// forces: the candidate facets whose traction reaches their strength
-    /// are inserted (the model rebuilt with its nodes split). Also says
-    /// whether inserted facets are active or closed (after the insertion).
+    /// are inserted (the model rebuilt with its nodes split if one of them
+    /// splits a node, see [`topology`]). Also says whether inserted facets
+    /// are active, young or closed (after the insertion).
     pub fn step<T: Real>(&mut self, model: &mut Model<T>) -> Result<StepInsertions, Error> {
         self.steps += 1;
         let t = std::time::Instant::now();
