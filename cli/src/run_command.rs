@@ -150,7 +150,7 @@ fn insertion_text(i: &crate::solver::extrinsic::InsertionReport, s: &Summary) ->
     format!(
         "\nextrinsic insertion: {} of {} facets inserted in {} steps (first at step {}); nodes {} -> {}; \
          step bounded by the inserted facets (critical {:.3e} s) from step {} for {} of {} steps; \
-         criterion {:.2} s, splitting {:.2} s",
+         criterion {:.2} s, splitting {:.2} s{}",
         i.inserted,
         i.candidates,
         i.events,
@@ -163,6 +163,14 @@ fn insertion_text(i: &crate::solver::extrinsic::InsertionReport, s: &Summary) ->
         s.steps,
         i.criterion_seconds,
         i.split_seconds,
+        if s.energy.inserted > 0.0 {
+            format!(
+                "; energy brought in by the shifted elements {:.4e} N mm (in the balance)",
+                s.energy.inserted
+            )
+        } else {
+            String::new()
+        },
     )
 }
 
@@ -204,6 +212,14 @@ pub fn execute(args: &RunArgs) -> Result<(), Error> {
             "warning: energy balance error {:.2} % exceeds 1 %: the run is not energy-consistent (time step, loading rate?)",
             100.0 * result.summary.max_balance_error
         );
+        if scene.cohesive.insertion == crate::scene::Insertion::Extrinsic
+            && scene.cohesive.inserted_law == crate::scene::InsertedLaw::Rigid
+        {
+            eprintln!(
+                "  with extrinsic insertion, facets arrested below s/K1 are stiffer than the step \
+                 resolves: cohesive.inserted_law = \"shifted\" bounds them (docs/theory.md#shifted-insertion)"
+            );
+        }
     }
     println!("results in {}", scene.output.dir.display());
     Ok(())

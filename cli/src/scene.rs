@@ -26,7 +26,7 @@ mod weibull;
 
 use serde::{Deserialize, Serialize};
 
-pub use cohesive::{CohesiveScene, Insertion, Integration, SofteningScene};
+pub use cohesive::{CohesiveScene, InsertedLaw, Insertion, Integration, SofteningScene};
 pub use loading::Loading;
 pub use material::Material;
 pub use mesh::MeshScene;

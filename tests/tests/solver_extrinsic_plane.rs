@@ -42,13 +42,20 @@
 //! about the quasi-static stress (rho c v0 = 3.6 MPa, 0.8 % of sigma_0;
 //! tolerance 1 %), and
 //! no cohesive point is rejected by the kernel.
+//!
+//! The same with the shifted law (`one_shifted_plane_dissipates_g1c_area`,
+//! docs/theory.md#shifted-insertion): every facet inserted under pure
+//! tension at sigma_0 brings in sigma_0^2/(2 K1) per unit area, booked
+//! beside the external work, and the same account (work plus that energy,
+//! minus stored and kinetic) and kernel counter give G1c A to the same
+//! tolerance; no step is young.
 
 use hfdem::insertion::{Region, insert};
 use hfdem::mesh::{BoxMethod, BoxSpec, box_mesh};
 use hfdem::run::Cracking;
 use hfdem::scene::Scene;
 use hfdem::solver::cohesive::Rule;
-use hfdem::solver::extrinsic::{Extrinsic, ExtrinsicSpec};
+use hfdem::solver::extrinsic::{Extrinsic, ExtrinsicSpec, InsertedLaw};
 use hfdem::solver::solid::Elastic;
 use hfdem_kernel::CohesiveLaw;
 
@@ -65,9 +72,22 @@ fn reference() -> Reference {
     serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
 }
 
-#[test]
-fn one_extrinsic_plane_dissipates_g1c_area() {
-    let r = reference();
+/// What a separation of the plane measured.
+struct Separation {
+    n: usize,
+    area: f64,
+    nodes: [usize; 2],
+    /// External work + energy brought in by insertion - stored - kinetic (N mm).
+    from_balance: f64,
+    energy: hfdem::solver::Energy,
+    report: hfdem::solver::extrinsic::InsertionReport,
+    peak: f64,
+    rejected: usize,
+    all_inserted: bool,
+}
+
+/// Pulls the plane apart with `inserted_law` (see the module docs).
+fn separate(inserted_law: InsertedLaw) -> Separation {
     let started = std::time::Instant::now();
     let (lx, ly, lz, h) = (0.2, 0.2, 0.1, 0.05);
     let mesh = box_mesh(&BoxSpec {
@@ -101,6 +121,7 @@ fn one_extrinsic_plane_dissipates_g1c_area() {
         strength: &strength,
         integration: Rule::Nodal,
         region,
+        inserted_law,
     };
     let (x, mut model) = Extrinsic::start(&mesh, &candidates, spec).unwrap();
     let nodes_at_start = model.x0.len();
@@ -162,14 +183,14 @@ fn one_extrinsic_plane_dissipates_g1c_area() {
     let (mut energy, bad) = model.compute_forces(true);
     rejected += bad;
     energy.kinetic = model.kinetic(dt);
-    let from_balance = work - (energy.tets + energy.cohesive + energy.kinetic);
+    let from_balance = energy.supplied(work) - (energy.tets + energy.cohesive + energy.kinetic);
     let g1c_area = g1c * area;
     let first = first.unwrap();
     println!(
-        "{n} candidates, area {area:.4} mm^2; dt {dt_bulk:.3e} s (bulk), bounded critical {:.3e} s, {} bounded steps of which {} young; \
+        "{inserted_law:?}: {n} candidates, area {area:.4} mm^2; dt {dt_bulk:.3e} s (bulk), bounded critical {:.3e} s, {} bounded steps of which {} young; \
          {} inserted in {} step(s), steps {first}..={last_insertion}; all failed at step {failed_at}, \
          +{extra} steps; nodes {nodes_at_start} -> {}; W_ext {work:.6e}, tets {:.3e}, cohesive {:.3e}, \
-         kinetic {:.3e}, dissipated (kernel) {:.6e} N mm; (W - stored - kinetic)/(G1c A) = {:.6}, \
+         kinetic {:.3e}, brought in by insertion {:.3e}, dissipated (kernel) {:.6e} N mm; (W - stored - kinetic)/(G1c A) = {:.6}, \
          kernel dissipated/(G1c A) = {:.6}; peak mean traction {peak:.3} MPa = {:.5} sigma_0; \
          {rejected} rejected; {:.2} s",
         report.bounded_critical_step,
@@ -181,24 +202,44 @@ fn one_extrinsic_plane_dissipates_g1c_area() {
         energy.tets,
         energy.cohesive,
         energy.kinetic,
+        energy.inserted,
         energy.dissipated,
         from_balance / g1c_area,
         energy.dissipated / g1c_area,
         peak / sigma0,
         started.elapsed().as_secs_f64()
     );
-    assert_eq!(report.candidates, n);
-    assert_eq!(report.inserted, n, "every candidate inserted");
-    assert!(cracking.extrinsic().inserted().iter().all(|i| *i));
     assert_eq!(report.first_step, first);
     assert_eq!(model.cohesive.len(), n);
+    Separation {
+        n,
+        area,
+        nodes: [nodes_at_start, model.x0.len()],
+        from_balance,
+        energy,
+        report,
+        peak,
+        rejected,
+        all_inserted: cracking.extrinsic().inserted().iter().all(|i| *i),
+    }
+}
+
+/// The checks both laws pass: every facet inserted, every plane node
+/// split once, nothing rejected, the kernel's dissipation and the energy
+/// account at `expected` G1c A, the peak at the strength.
+fn check(s: &Separation, r: &Reference) {
+    let scene = Scene::default();
+    let (sigma0, g1c) = (scene.cohesive.normal_strength, scene.cohesive.normal_toughness);
+    let (n, report, energy, peak) = (s.n, &s.report, &s.energy, s.peak);
+    let g1c_area = g1c * s.area;
+    let from_balance = s.from_balance;
+    let (lx, ly, h): (f64, f64, f64) = (0.2, 0.2, 0.05);
+    assert_eq!(report.candidates, n);
+    assert_eq!(report.inserted, n, "every candidate inserted");
+    assert!(s.all_inserted);
     let plane_nodes = ((lx / h).round() as usize + 1) * ((ly / h).round() as usize + 1);
-    assert_eq!(
-        model.x0.len(),
-        nodes_at_start + plane_nodes,
-        "each plane node split once"
-    );
-    assert_eq!(rejected, 0, "kernel-rejected points");
+    assert_eq!(s.nodes[1], s.nodes[0] + plane_nodes, "each plane node split once");
+    assert_eq!(s.rejected, 0, "kernel-rejected points");
     assert!(
         (energy.dissipated / g1c_area - r.dissipated_over_g1c_area).abs() < r.tolerance,
         "kernel: dissipated {:e} vs G1c A {g1c_area:e}",
@@ -213,6 +254,33 @@ fn one_extrinsic_plane_dissipates_g1c_area() {
     // energy.
     assert!(
         (from_balance / g1c_area - r.dissipated_over_g1c_area).abs() < r.tolerance,
-        "energy balance: W - stored - kinetic = {from_balance:e} vs G1c A {g1c_area:e}"
+        "energy balance: W (+ insertion's) - stored - kinetic = {from_balance:e} vs G1c A {g1c_area:e}"
     );
+}
+
+#[test]
+fn one_extrinsic_plane_dissipates_g1c_area() {
+    let s = separate(InsertedLaw::Rigid);
+    check(&s, &reference());
+    assert_eq!(s.energy.inserted, 0.0, "the rigid law brings no energy in");
+}
+
+/// The shifted law (docs/theory.md#shifted-insertion): the same account,
+/// the energy its offsets bring in booked beside the work. Each facet is
+/// inserted under pure tension at t_eff = sigma_0 with K1 = K2 and
+/// tau_0 = sigma_0, so the offsets bring in exactly sigma_0^2/(2 K1) A =
+/// 0.0526 G1c A (to round-off: 1e-9 relative); its stiffness never
+/// exceeds the penalty, so no step is young.
+#[test]
+fn one_shifted_plane_dissipates_g1c_area() {
+    let s = separate(InsertedLaw::Shifted);
+    check(&s, &reference());
+    let p = Scene::default().cohesive.params();
+    let expected = p.normal_strength * p.normal_strength / (2.0 * p.normal_stiffness) * s.area;
+    assert!(
+        (s.energy.inserted / expected - 1.0).abs() < 1e-9,
+        "brought in {:e} vs sigma_0^2/(2 K1) A {expected:e}",
+        s.energy.inserted
+    );
+    assert_eq!(s.report.young_steps, 0, "no young step with the shifted law");
 }

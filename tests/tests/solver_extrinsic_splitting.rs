@@ -58,6 +58,7 @@ fn start(
         strength,
         integration: Rule::Nodal,
         region,
+        inserted_law: hfdem::solver::extrinsic::InsertedLaw::Rigid,
     };
     Extrinsic::start(mesh, cands, spec).unwrap()
 }

@@ -1,6 +1,7 @@
 //! Goal: with extrinsic insertion, the same scene and seed give a bitwise
 //! identical stress-strain CSV, summary figures and insertion report on 1
-//! and 2 threads, in f64 and in f32 (`precision = "f32"`), through
+//! and 2 threads, in f64 and in f32 (`precision = "f32"`), and with the
+//! shifted law (`cohesive.inserted_law = "shifted"`), through
 //! insertion, node splitting, softening and failure.
 //!
 //! Geometry: the paper's specimen 1.5 x 0.5 x 2.5 mm, Case 2 mesh (several
@@ -30,17 +31,26 @@
 use hfdem::insertion::insert;
 use hfdem::output::rows_csv;
 use hfdem::run::{Cracking, Quiet, build_extrinsic, run, scene_mesh, time_step};
-use hfdem::scene::{Insertion, Precision, Scene};
+use hfdem::scene::{InsertedLaw, Insertion, Precision, Scene};
 use hfdem::solver::PART_TETS;
 
 #[test]
 fn one_and_two_threads_identical_through_insertion_and_failure() {
-    one_and_two_threads_agree(Precision::F64);
+    one_and_two_threads_agree(scene(Precision::F64));
 }
 
 #[test]
 fn one_and_two_threads_identical_through_insertion_and_failure_in_f32() {
-    one_and_two_threads_agree(Precision::F32);
+    one_and_two_threads_agree(scene(Precision::F32));
+}
+
+/// The same with the shifted law (docs/theory.md#shifted-insertion): its
+/// offsets and the energy they bring in are f64 sums in element order.
+#[test]
+fn one_and_two_threads_identical_with_the_shifted_law() {
+    let mut scene = scene(Precision::F64);
+    scene.cohesive.inserted_law = InsertedLaw::Shifted;
+    one_and_two_threads_agree(scene);
 }
 
 /// The scene of these tests (Case 2, seed 3, v0 = 3000 mm/s, extrinsic).
@@ -112,8 +122,8 @@ fn inserted_elements_sit_on_their_facets_in_a_multi_part_model() {
     );
 }
 
-fn one_and_two_threads_agree(precision: Precision) {
-    let scene = scene(precision);
+fn one_and_two_threads_agree(scene: Scene) {
+    let precision = scene.precision;
     let go = |threads: usize| {
         let pool = rayon::ThreadPoolBuilder::new()
             .num_threads(threads)
@@ -135,11 +145,12 @@ fn one_and_two_threads_agree(precision: Precision) {
         .insertion
         .expect("extrinsic run without an insertion report");
     println!(
-        "Case 2 extrinsic ({}): {} tets (~{} parts), {} nodes (from {}), {} candidates, {} inserted in {} events \
+        "Case 2 extrinsic ({}, {:?}): {} tets (~{} parts), {} nodes (from {}), {} candidates, {} inserted in {} events \
          (first at step {}, bounded step {:.3e} s from step {}), {} steps (stop: {:?}), {} rows; strength {:.1} MPa, \
          damaged {}, failed {}, fragments {}; dt {:.3e} -> {:.3e} s; balance error {:.2e}; \
          criterion {:.2} s, split {:.2} s; 1 thread {t1:.2} s, 2 threads {t2:.2} s",
         precision.name(),
+        scene.cohesive.inserted_law,
         s.tets,
         s.tets.div_ceil(PART_TETS),
         s.nodes,

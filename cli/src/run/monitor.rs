@@ -23,14 +23,15 @@ pub fn stability(state: &StepState) -> Result<(), Error> {
         return Err(unstable("non-finite energy".into()));
     }
     // Energy growing with no work to feed it: instability.
-    let (work, scale) = (state.work, state.energy_scale);
+    let (work, scale) = (energy.supplied(state.work), state.energy_scale);
     if scale > 0.0
         && total > 2.0 * work.abs() + 1e-6 * scale
         && state.step > 100
         && state.balance_error < -0.5
     {
         return Err(unstable(format!(
-            "energy {total:.3e} N mm exceeds twice the external work {work:.3e} N mm"
+            "energy {total:.3e} N mm exceeds twice the energy supplied (external work, \
+             and insertion's if any) {work:.3e} N mm"
         )));
     }
     Ok(())

@@ -164,6 +164,7 @@ pub fn build_extrinsic(
         strength: &strengths.strength,
         integration: scene.cohesive.integration.into(),
         region: scene.cohesive.region,
+        inserted_law: scene.cohesive.inserted_law.into(),
     };
     let (x, model) = Extrinsic::start(mesh, candidates, spec)?;
     Ok((x, model, strengths.range, strengths.capped))

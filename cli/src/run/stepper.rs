@@ -191,13 +191,14 @@ impl Stepper {
     fn account(&mut self, energy: crate::solver::Energy) {
         let s = &mut self.state;
         let total = energy.total();
-        s.energy_scale = s.energy_scale.max(s.work.abs()).max(total);
+        let supplied = energy.supplied(s.work);
+        s.energy_scale = s.energy_scale.max(supplied.abs()).max(total);
         s.balance_error = if s.energy_scale > 0.0 {
-            (s.work - total) / s.energy_scale
+            (supplied - total) / s.energy_scale
         } else {
             0.0
         };
-        self.max_residual = self.max_residual.max((s.work - total).abs());
+        self.max_residual = self.max_residual.max((supplied - total).abs());
         s.energy = Some(energy);
     }
 

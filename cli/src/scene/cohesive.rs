@@ -41,6 +41,31 @@ pub enum Insertion {
     Extrinsic,
 }
 
+/// The law of the facets extrinsic insertion inserts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum InsertedLaw {
+    /// The kernel's extrinsic law: no elastic branch, the traction starts
+    /// at the facet's strength (default; docs/theory.md#extrinsic-law).
+    #[default]
+    Rigid,
+    /// The paper's intrinsic law (Eqs. 1-6) with each element's opening
+    /// shifted by its insertion traction over the penalty, so that it
+    /// starts on its elastic branch at that traction: its stiffness never
+    /// exceeds the penalty, at the price of an energy `t^2/(2 K)` per unit
+    /// area brought in at insertion (docs/theory.md#shifted-insertion).
+    Shifted,
+}
+
+impl From<InsertedLaw> for crate::solver::extrinsic::InsertedLaw {
+    fn from(l: InsertedLaw) -> Self {
+        match l {
+            InsertedLaw::Rigid => Self::Rigid,
+            InsertedLaw::Shifted => Self::Shifted,
+        }
+    }
+}
+
 /// Softening branch, by name.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -90,6 +115,9 @@ pub struct CohesiveScene {
     pub region: Region,
     /// `"intrinsic"` (default) or `"extrinsic"`.
     pub insertion: Insertion,
+    /// With extrinsic insertion, the law of the inserted facets:
+    /// `"rigid"` (default) or `"shifted"`.
+    pub inserted_law: InsertedLaw,
 }
 
 impl Default for CohesiveScene {
@@ -107,6 +135,7 @@ impl Default for CohesiveScene {
             integration: Integration::Nodal,
             region: Region::All,
             insertion: Insertion::Intrinsic,
+            inserted_law: InsertedLaw::Rigid,
         }
     }
 }

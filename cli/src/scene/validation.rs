@@ -118,6 +118,14 @@ impl Scene {
                 )
             })?;
         }
+        if self.cohesive.inserted_law != super::InsertedLaw::Rigid
+            && self.cohesive.insertion != super::Insertion::Extrinsic
+        {
+            return Err(invalid(
+                "cohesive.inserted_law",
+                "applies to extrinsic insertion only; set cohesive.insertion = \"extrinsic\" or drop it",
+            ));
+        }
         if let Region::Slab { axis, .. } = self.cohesive.region
             && axis > 2
         {

@@ -32,6 +32,7 @@ impl<T: Real> Model<T> {
         if !self.contributors.is_empty() {
             e.other = self.contributors.add_forces(&self.u, &mut self.force, energy);
         }
+        e.inserted = self.inserted_energy;
         (e, rejected)
     }
 
@@ -44,6 +45,7 @@ impl<T: Real> Model<T> {
         let tets = &self.tets;
         let geo = &self.geo;
         let law = match &self.extrinsic {
+            Some(_) if self.shifted => PointLaw::Shifted(&self.law),
             Some(x) => PointLaw::Extrinsic(x),
             None => PointLaw::Intrinsic(&self.law),
         };
@@ -57,6 +59,7 @@ impl<T: Real> Model<T> {
             strength: &c.strength,
             limit2: &c.limit2,
             initial: &c.initial,
+            offset: &c.offset,
             integration,
         };
         // Disjoint slices per part: node forces, slots, and the states and
@@ -448,6 +451,7 @@ struct CohesiveArrays<'a, T> {
     strength: &'a [T],
     limit2: &'a [T],
     initial: &'a [[T; 3]],
+    offset: &'a [[T; 3]],
     integration: Rule,
 }
 
@@ -466,7 +470,8 @@ impl<'a, T: Real> CohesiveArrays<'a, T> {
             state,
             elastic,
             limit2: &self.limit2[r.clone()],
-            initial: self.initial.get(r).unwrap_or(&[]),
+            initial: self.initial.get(r.clone()).unwrap_or(&[]),
+            offset: self.offset.get(r).unwrap_or(&[]),
             integration: self.integration,
         }
     }

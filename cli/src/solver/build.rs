@@ -86,6 +86,8 @@ impl Model<f64> {
             cohesive,
             law: spec.law,
             extrinsic: None,
+            shifted: false,
+            inserted_energy: 0.0,
             force: vec![[0.0; 3]; n],
             parts,
             cross_tets,
@@ -297,6 +299,7 @@ pub fn group_cohesive(
         limit2: Vec::with_capacity(m),
         source: order.clone(),
         initial: Vec::new(),
+        offset: Vec::new(),
         integration: spec.integration,
     };
     let mut counts = vec![0usize; 2 * n_parts];

@@ -49,6 +49,11 @@ pub struct Energy {
     /// ([`super::contributor`]; none in the paper's scene).
     #[serde(skip_serializing_if = "is_zero")]
     pub other: f64,
+    /// Brought in by insertion: the energy of the shifted extrinsic
+    /// elements' offsets at their insertion (docs/theory.md#shifted-insertion),
+    /// which the external work does not supply; zero otherwise.
+    #[serde(skip_serializing_if = "is_zero")]
+    pub inserted: f64,
 }
 
 /// For [`Energy::other`]'s serialization.
@@ -60,6 +65,12 @@ impl Energy {
     /// Everything stored or dissipated.
     pub fn total(&self) -> f64 {
         self.tets + self.cohesive + self.kinetic + self.dissipated + self.other
+    }
+
+    /// What supplied it, given the external work `work` (N mm): the work
+    /// and the energy brought in by insertion.
+    pub fn supplied(&self, work: f64) -> f64 {
+        work + self.inserted
     }
 }
 

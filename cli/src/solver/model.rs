@@ -50,6 +50,13 @@ pub struct Model<T = f64> {
     /// the inserted facets; the elements then never take the face assembly
     /// or the elastic fast path.
     pub extrinsic: Option<ExtrinsicLaw<T>>,
+    /// With extrinsic insertion: the inserted facets take the intrinsic
+    /// `law` with their openings shifted ([`Cohesive::offset`],
+    /// docs/theory.md#shifted-insertion) instead of `extrinsic`.
+    pub shifted: bool,
+    /// The energy the shifted elements' offsets brought in at their
+    /// insertion (N mm; [`super::Energy::inserted`]).
+    pub inserted_energy: f64,
     /// Internal (resisting) node forces of the last evaluation (N); after
     /// [`Model::forces_then_advance`] by the face assembly, only those of
     /// the `top` and `bottom` nodes (and of the tets with slow faces) are
@@ -142,6 +149,7 @@ impl Model<f64> {
             limit2,
             source: c.source.clone(),
             initial: c.initial.iter().map(|t| t.map(to)).collect(),
+            offset: c.offset.iter().map(|t| t.map(to)).collect(),
             integration: c.integration,
         };
         let extrinsic = match &self.extrinsic {
@@ -176,6 +184,8 @@ impl Model<f64> {
             cohesive,
             law,
             extrinsic,
+            shifted: self.shifted,
+            inserted_energy: self.inserted_energy,
             force: self.force.iter().map(|f| f.map(to)).collect(),
             parts: self.parts.clone(),
             cross_tets: self.cross_tets.clone(),
@@ -232,6 +242,7 @@ impl<T: Real> Model<T> {
             + bytes(&c.limit2)
             + bytes(&c.source)
             + bytes(&c.initial)
+            + bytes(&c.offset)
             + self.faces.as_ref().map_or(0, |f| f.memory_bytes())
     }
 

@@ -42,6 +42,11 @@ pub enum PointLaw<'a, T> {
     /// during the run ([`crate::solver::extrinsic`]): no elastic branch, so
     /// every element takes the kernel path, point by point.
     Extrinsic(&'a ExtrinsicLaw<T>),
+    /// The intrinsic law on facets inserted during the run, each point's
+    /// opening shifted by its element's [`Cohesive::offset`]
+    /// (docs/theory.md#shifted-insertion), point by point through the
+    /// batch entry point, never on the elastic fast path.
+    Shifted(&'a CohesiveLaw<T>),
 }
 
 /// Orthonormal frame of a facet: normal (A to B) and two tangents.
@@ -117,6 +122,11 @@ pub struct Cohesive<T = f64> {
     /// the bulk traction on the facet scaled to the facet's strength
     /// ([`crate::solver::extrinsic`]).
     pub initial: Vec<[T; 3]>,
+    /// Shifted extrinsic elements only (else empty): the local opening
+    /// `(normal, shear1, shear2)` (mm) added to every point's opening, the
+    /// insertion traction over the penalty `(t_n/K1, t_1/K2, t_2/K3)`
+    /// ([`PointLaw::Shifted`]); zero for an element that cannot open yet.
+    pub offset: Vec<[T; 3]>,
     /// Rule.
     pub integration: Rule,
 }
@@ -211,6 +221,7 @@ pub fn forces_by<T: Real, const B: usize>(
     let penalty = Penalty::of(&match law {
         PointLaw::Intrinsic(l) => l.params(),
         PointLaw::Extrinsic(l) => l.params(),
+        PointLaw::Shifted(l) => l.params(),
     });
     let isotropic = penalty.is_isotropic();
     let rule = chunk.integration;
@@ -271,9 +282,19 @@ pub fn forces_by<T: Real, const B: usize>(
                 continue;
             }
             let frame = Frame::of_triangle(&[0, 1, 2].map(|j| [0, 1, 2].map(|i| mid(j, i))));
+            let shift = match law {
+                PointLaw::Shifted(_) => chunk.offset.get(e).copied(),
+                _ => None,
+            };
             for (g, dg) in d.iter().enumerate() {
                 let q = POINTS * n_slow + g;
                 opening[q] = frame.local(*dg);
+                if let Some([n, s1, s2]) = shift {
+                    let o = &mut opening[q];
+                    o.normal += n;
+                    o.shear1 += s1;
+                    o.shear2 += s2;
+                }
                 strength[q] = chunk.strength[POINTS * e + g];
                 old[q] = chunk.state[POINTS * e + g];
             }
@@ -293,7 +314,7 @@ pub fn forces_by<T: Real, const B: usize>(
                 traction: &mut traction[..q],
             };
             match law {
-                PointLaw::Intrinsic(law) => {
+                PointLaw::Intrinsic(law) | PointLaw::Shifted(law) => {
                     if let Ok(r) = integrate_block(law, input, output) {
                         counts.rejected += r.non_finite + r.invalid_strength;
                     }
@@ -338,7 +359,9 @@ pub fn forces_by<T: Real, const B: usize>(
                     if energy {
                         let o = &opening[POINTS * k + g];
                         let stored = match law {
-                            PointLaw::Intrinsic(law) => law.recoverable_energy(st.damage, o),
+                            PointLaw::Intrinsic(law) | PointLaw::Shifted(law) => {
+                                law.recoverable_energy(st.damage, o)
+                            }
                             PointLaw::Extrinsic(law) => {
                                 law.recoverable_energy(chunk.strength[POINTS * e + g], &st, o)
                             }
@@ -426,6 +449,9 @@ pub struct CohesiveChunk<'a, T = f64> {
     /// Initial tractions of extrinsic elements (see [`Cohesive::initial`];
     /// empty for intrinsic ones).
     pub initial: &'a [[T; 3]],
+    /// Opening offsets of shifted extrinsic elements (see
+    /// [`Cohesive::offset`]; else empty).
+    pub offset: &'a [[T; 3]],
     /// Rule.
     pub integration: Rule,
 }
@@ -446,6 +472,7 @@ mod tests {
             limit2: vec![(440.0f64 / 4.6e7).powi(2)],
             source: vec![0],
             initial: Vec::new(),
+            offset: Vec::new(),
             integration,
         }
     }
@@ -471,6 +498,7 @@ mod tests {
             elastic: &mut c.elastic,
             limit2: &c.limit2,
             initial: &[],
+            offset: &[],
             integration: c.integration,
         };
         let (e, _) = forces(

@@ -171,7 +171,8 @@ impl Extrinsic {
             let points = &c.state[POINTS * e..POINTS * (e + 1)];
             let largest = points.iter().fold(0.0f64, |m, s| m.max(s.max_opening.to_f64()));
             let last = core::mem::replace(&mut self.largest_opening[id], largest);
-            young |= (largest > last || !(largest > 0.0))
+            young |= self.inserted_law == super::InsertedLaw::Rigid
+                && (largest > last || !(largest > 0.0))
                 && points
                     .iter()
                     .any(|s| s.damage.to_f64() < 1.0 && s.max_opening.to_f64() < onset);

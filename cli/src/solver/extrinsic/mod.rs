@@ -30,6 +30,18 @@ use topology::Stars;
 
 pub use criterion::facet_traction;
 
+/// The law of the inserted facets.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum InsertedLaw {
+    /// The kernel's extrinsic law ([`ExtrinsicLaw`]): no elastic branch.
+    #[default]
+    Rigid,
+    /// The intrinsic law (Eqs. 1-6) with the opening shifted by the
+    /// insertion traction over the penalty (docs/theory.md#shifted-insertion):
+    /// the element starts on its elastic branch at that traction.
+    Shifted,
+}
+
 /// What extrinsic insertion needs besides the mesh.
 #[derive(Debug, Clone, Copy)]
 pub struct ExtrinsicSpec<'a> {
@@ -46,6 +58,8 @@ pub struct ExtrinsicSpec<'a> {
     pub integration: Rule,
     /// Where facets may crack.
     pub region: Region,
+    /// The law of the inserted facets.
+    pub inserted_law: InsertedLaw,
 }
 
 /// One candidate facet.
@@ -110,6 +124,7 @@ pub struct StepInsertions {
     pub active: bool,
     /// Some inserted facet that can open is young: a point not failed whose
     /// largest opening is below `s/K1` (its secant exceeds the penalty).
+    /// Never with the shifted law, whose stiffness never exceeds it.
     pub young: bool,
     /// Some inserted facet that can open is closed (normal opening < 0 at
     /// a node pair): the contact penalty bounds the step.
@@ -139,6 +154,7 @@ pub struct Extrinsic {
     weakest_intact: f64,
     law: ExtrinsicLaw<f64>,
     intrinsic: CohesiveLaw<f64>,
+    inserted_law: InsertedLaw,
     elastic: Elastic,
     integration: Rule,
     steps: u64,
@@ -228,6 +244,7 @@ impl Extrinsic {
             weakest_intact: spec.strength.iter().copied().fold(f64::INFINITY, f64::min),
             law,
             intrinsic: spec.law,
+            inserted_law: spec.inserted_law,
             elastic: spec.elastic,
             integration: spec.integration,
             steps: 0,

@@ -13,13 +13,13 @@
 //! momentum is the old momentum (both to round-off). The cohesive states
 //! follow their facets; new elements start with no history.
 
-use hfdem_kernel::{CohesiveState, Real};
+use hfdem_kernel::{CohesiveState, Opening, Real};
 
-use super::Extrinsic;
+use super::{Extrinsic, InsertedLaw};
 use crate::Error;
 use crate::insertion::{CohesiveMesh, insert_with};
 use crate::solver::ModelSpec;
-use crate::solver::cohesive::POINTS;
+use crate::solver::cohesive::{Frame, POINTS};
 use crate::solver::model::Model;
 
 impl Extrinsic {
@@ -38,6 +38,7 @@ impl Extrinsic {
             },
         )?;
         model.extrinsic = Some(self.law);
+        model.shifted = self.inserted_law == InsertedLaw::Shifted;
         model.faces = None;
         model.cohesive.elastic.fill(false);
         // The model orders its elements by parallel part; `source` names
@@ -91,6 +92,13 @@ impl Extrinsic {
                 _ => states.fill(CohesiveState::default()),
             }
         }
+        new.inserted_energy = model.inserted_energy;
+        if new.shifted {
+            self.shift(model, &mut new, &old_of);
+            new.contributors = model.contributors.clone();
+            *model = new;
+            return Ok(());
+        }
         // Elements not yet opened carry the traction of their insertion.
         let c = &mut new.cohesive;
         c.initial = c
@@ -112,5 +120,49 @@ impl Extrinsic {
         new.contributors = model.contributors.clone();
         *model = new;
         Ok(())
+    }
+
+    /// The opening offsets of the shifted elements of `new`
+    /// (docs/theory.md#shifted-insertion): an element that could open in
+    /// `old` keeps its offset; one that can open now for the first time
+    /// gets its insertion traction over the penalty, in its frame, and
+    /// books the energy of that offset; one that cannot open yet (every
+    /// node pair shared) has none.
+    fn shift<T: Real>(&self, old: &Model<T>, new: &mut Model<T>, old_of: &[u32]) {
+        let p = self.intrinsic.params();
+        let (k1, k2) = (p.normal_stiffness, p.shear_stiffness);
+        let c = &new.cohesive;
+        let mut offset = vec![[T::ZERO; 3]; c.len()];
+        let mut brought = 0.0;
+        for (e, id) in c.source.iter().enumerate() {
+            let nodes = c.nodes[e];
+            if (0..3).all(|k| nodes[k] == nodes[3 + k]) {
+                continue;
+            }
+            let o = old_of[*id as usize] as usize;
+            if let Some(kept) = old.cohesive.offset.get(o)
+                && kept.iter().any(|x| *x != T::ZERO)
+            {
+                offset[e] = *kept;
+                continue;
+            }
+            // The frame of the forces' mid-surface (both sides of each
+            // pair are still at the same place).
+            let x = [0, 1, 2].map(|j| {
+                let u = new.u[nodes[j] as usize];
+                [0, 1, 2].map(|i| c.x0[e][j][i].to_f64() + u[i])
+            });
+            let t = Frame::of_triangle(&x).local(self.insertion_traction(*id as usize));
+            let shift = Opening {
+                normal: t.normal / k1,
+                shear1: t.shear1 / k2,
+                shear2: t.shear2 / k2,
+            };
+            offset[e] = [shift.normal, shift.shear1, shift.shear2].map(T::from_f64);
+            let w = c.weight[e].to_f64();
+            brought += POINTS as f64 * w * self.intrinsic.recoverable_energy(0.0, &shift);
+        }
+        new.cohesive.offset = offset;
+        new.inserted_energy += brought;
     }
 }

@@ -269,6 +269,7 @@ fn slow_element<'a, T: Real>(
         elastic,
         limit2: &c.limit2[e..e + 1],
         initial: &[],
+        offset: &[],
         integration: Rule::Nodal,
     };
     let (en, counts) = cohesive::forces_by::<T, 1>(
