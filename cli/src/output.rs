@@ -199,11 +199,13 @@ pub fn plot_curves(dir: &Path, stem: &str, spec: &PlotSpec<'_>, curves: &[Curve]
     Ok(())
 }
 
-/// Least-squares slope of `stress` against `strain` over the rows before
-/// the peak whose stress lies in `[lo, hi] x peak`: the elastic modulus
-/// (MPa). `None` if fewer than 3 rows qualify.
-pub fn fit_modulus(rows: &[Row], peak_index: usize, lo: f64, hi: f64) -> Option<f64> {
-    let peak = rows.get(peak_index)?.stress;
+/// Least-squares slope of `stress` against `strain` over the rows up to
+/// row `peak_index` (the row at or last before the peak) whose stress
+/// lies in `[lo, hi] x peak` (`peak`: the peak stress, MPa, read from
+/// every step): the elastic modulus (MPa). `None` if fewer than 3 rows
+/// qualify or `peak_index` is past the rows.
+pub fn fit_modulus(rows: &[Row], peak_index: usize, peak: f64, lo: f64, hi: f64) -> Option<f64> {
+    rows.get(peak_index)?;
     let pts: Vec<(f64, f64)> = rows[..=peak_index]
         .iter()
         .filter(|r| r.stress >= lo * peak && r.stress <= hi * peak)
@@ -233,9 +235,9 @@ mod tests {
                 ..Row::default()
             })
             .collect();
-        let e = fit_modulus(&rows, 100, 0.1, 0.5).unwrap();
+        let e = fit_modulus(&rows, 100, rows[100].stress, 0.1, 0.5).unwrap();
         assert!((e - 3e5).abs() < 1e-6 * 3e5);
-        assert!(fit_modulus(&rows[..2], 1, 0.1, 0.5).is_none());
+        assert!(fit_modulus(&rows[..2], 1, rows[1].stress, 0.1, 0.5).is_none());
     }
 
     #[test]

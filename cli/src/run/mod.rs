@@ -162,7 +162,7 @@ fn simulate<T: Real>(
         slow_down: stepper.slow_down(),
         peak_stress: end.peak.stress,
         strain_at_peak: end.peak.strain,
-        modulus: output::fit_modulus(&rows, end.peak.sample, 0.1, 0.5),
+        modulus: output::fit_modulus(&rows, end.peak.sample, end.peak.stress, 0.1, 0.5),
         modulus_fit: "least-squares slope of stress against strain, rows before the peak with stress in [10 %, 50 %] of the peak",
         damaged,
         failed,

@@ -3,14 +3,15 @@
 
 use crate::solver::Energy;
 
-/// The largest sampled stress and where it was.
+/// The largest stress of any step and where it was.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct Peak {
-    /// Engineering stress (MPa); 0 before the first positive sample.
+    /// Engineering stress (MPa); 0 before the first positive stress.
     pub stress: f64,
     /// Engineering strain.
     pub strain: f64,
-    /// Index of the sample (the row of the stress-strain record).
+    /// Index of the row of the stress-strain record at or last before
+    /// it (the modulus fit uses the rows up to it).
     pub sample: usize,
 }
 
@@ -41,7 +42,7 @@ pub struct StepState {
     pub sampled: bool,
     /// Samples taken before this one (this one's index if `sampled`).
     pub samples: usize,
-    /// The largest sampled stress so far (this step's sample included).
+    /// The largest stress of any step so far (this step's included).
     pub peak: Peak,
     /// This step's energies (kinetic included), when something asked
     /// for them.

@@ -139,15 +139,21 @@ impl Stepper {
             self.account(energy);
         }
         let s = &mut self.state;
+        // The peak from every step, not only the samples: its row is this
+        // step's if sampled, else the last one written before it.
+        if s.stress > s.peak.stress {
+            s.peak = Peak {
+                stress: s.stress,
+                strain: s.strain,
+                sample: if s.sampled {
+                    s.samples
+                } else {
+                    s.samples.saturating_sub(1)
+                },
+            };
+        }
         if s.sampled {
             self.next_sample = s.strain + self.sample_strain;
-            if s.stress > s.peak.stress {
-                s.peak = Peak {
-                    stress: s.stress,
-                    strain: s.strain,
-                    sample: s.samples,
-                };
-            }
             s.samples += 1;
         }
         if let Some(new_dt) = new_dt {
