@@ -11,6 +11,7 @@ pub mod bench_command;
 pub mod disjoint_sets;
 pub mod drive;
 pub mod error;
+pub mod flaws;
 pub mod fragments;
 pub mod gmsh;
 pub mod insertion;

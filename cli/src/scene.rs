@@ -8,11 +8,12 @@
 //! ([`Scene::validate`]).
 //!
 //! One file per part: the sections (`precision.rs`, `specimen.rs`,
-//! `mesh.rs`, `material.rs`, `cohesive.rs`, `weibull.rs`, `loading.rs`,
+//! `mesh.rs`, `material.rs`, `cohesive.rs`, `weibull.rs`, `flaws.rs`, `loading.rs`,
 //! `time.rs`, `output.rs`), each with its defaults; `validation.rs` (the
 //! value checks) and `toml_file.rs` (parsing and reading).
 
 mod cohesive;
+mod flaws;
 mod loading;
 mod material;
 mod mesh;
@@ -27,6 +28,7 @@ mod weibull;
 use serde::{Deserialize, Serialize};
 
 pub use cohesive::{CohesiveScene, InsertedLaw, Insertion, Integration, SofteningScene};
+pub use flaws::{FlawScene, StrengthModel};
 pub use loading::Loading;
 pub use material::Material;
 pub use mesh::MeshScene;
@@ -49,6 +51,11 @@ pub struct Scene {
     /// Scalar type of the explicit loop's element arithmetic: `"f64"`
     /// (default) or `"f32"`.
     pub precision: Precision,
+    /// Where the facet strengths come from: `"weibull"` (Eq. 8, the
+    /// default) or `"flaws"` (the flaw model, docs/theory.md#flaw-model).
+    /// Left out of the written scene when it is the default.
+    #[serde(skip_serializing_if = "StrengthModel::is_default")]
+    pub strength_model: StrengthModel,
     /// Specimen size.
     pub specimen: Specimen,
     /// Mesh source.
@@ -59,6 +66,10 @@ pub struct Scene {
     pub cohesive: CohesiveScene,
     /// Facet strengths, Eq. (8) (Table 1).
     pub weibull: WeibullScene,
+    /// The flaw model's parameters (used with `strength_model = "flaws"`);
+    /// left out of the written scene when they are the defaults.
+    #[serde(skip_serializing_if = "FlawScene::is_default")]
+    pub flaws: FlawScene,
     /// Loading and stopping.
     pub loading: Loading,
     /// Time step.
@@ -78,6 +89,8 @@ impl Default for Scene {
             material: Material::default(),
             cohesive: CohesiveScene::default(),
             weibull: WeibullScene::default(),
+            strength_model: StrengthModel::default(),
+            flaws: FlawScene::default(),
             loading: Loading::default(),
             time: TimeScene::default(),
             output: OutputScene::default(),
@@ -95,6 +108,24 @@ impl Scene {
     /// strength and is not used here.
     pub fn onset_strain(&self) -> f64 {
         self.weibull.scale / self.material.youngs_modulus
+    }
+
+    /// The flaw model's parameters (docs/theory.md#flaw-model): m and
+    /// sigma_0 from `[weibull]`, V0 and sigma_i/sigma_0 from `[flaws]`,
+    /// K_IC = sqrt(E G1c/(1 - nu^2)) from `[material]` and
+    /// `cohesive.normal_toughness`. Not validated (see [`Scene::validate`]).
+    pub fn flaw_params(&self) -> crate::flaws::FlawParams {
+        crate::flaws::FlawParams {
+            modulus: self.weibull.modulus,
+            scale: self.weibull.scale,
+            ref_volume: self.flaws.ref_volume,
+            intrinsic_strength: self.flaws.intrinsic_ratio * self.weibull.scale,
+            toughness: crate::flaws::FlawParams::toughness_of(
+                self.material.youngs_modulus,
+                self.material.poisson_ratio,
+                self.cohesive.normal_toughness,
+            ),
+        }
     }
 
     /// The elastic material as the model sees it: the density is

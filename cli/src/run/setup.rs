@@ -8,10 +8,11 @@ use serde::Serialize;
 
 use crate::Error;
 use crate::drive::Drive;
+use crate::flaws;
 use crate::gmsh::read_msh;
 use crate::insertion::CohesiveMesh;
 use crate::mesh::{BoxMethod, BoxSpec, TetMesh, box_mesh, paper_case};
-use crate::scene::{Scene, StepRule};
+use crate::scene::{Scene, StepRule, StrengthModel};
 use crate::solver::extrinsic::{Extrinsic, ExtrinsicSpec};
 use crate::solver::{Model, ModelSpec};
 use crate::strength::assign_strengths;
@@ -104,8 +105,8 @@ pub fn build_model(scene: &Scene, cmesh: &CohesiveMesh) -> Result<(Model, [f64; 
     Ok((Model::new(cmesh, spec)?, strengths.range, strengths.capped))
 }
 
-/// The Eq. (8) strengths of a cohesive mesh's facets, capped to the law's
-/// admissible range.
+/// The strengths of a cohesive mesh's facets (Eq. 8 or the flaw model),
+/// capped to the law's admissible range.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FacetStrengths {
     /// Normal strength of each facet (MPa), capped.
@@ -116,15 +117,26 @@ pub struct FacetStrengths {
     pub capped: usize,
 }
 
-/// The scene's law and the Eq. (8) strengths of `cmesh`'s facets: the same
-/// for intrinsic and extrinsic insertion with the same seed.
+/// The scene's law and the strengths of `cmesh`'s facets: Eq. (8)
+/// (`strength_model = "weibull"`) or the flaw model of the specimen box
+/// (`"flaws"`, docs/theory.md#flaw-model); the same for intrinsic and
+/// extrinsic insertion with the same seed.
 pub fn facet_strengths(
     scene: &Scene,
     cmesh: &CohesiveMesh,
 ) -> Result<(CohesiveLaw<f64>, FacetStrengths), Error> {
     let law = CohesiveLaw::new(scene.cohesive.params(), scene.cohesive.softening())?;
-    let weibull = Weibull::new(scene.weibull.params())?;
-    let mut strength = assign_strengths(cmesh, &weibull, scene.seed)?;
+    let mut strength = match scene.strength_model {
+        StrengthModel::Weibull => {
+            let weibull = Weibull::new(scene.weibull.params())?;
+            assign_strengths(cmesh, &weibull, scene.seed)?
+        }
+        StrengthModel::Flaws => {
+            let params = scene.flaw_params().validated()?;
+            let s = scene.specimen;
+            flaws::facet_strengths(&params, [s.lx, s.ly, s.lz], scene.seed, cmesh).strength
+        }
+    };
     let range = strength
         .iter()
         .fold([f64::INFINITY, 0.0f64], |r, s| [r[0].min(*s), r[1].max(*s)]);

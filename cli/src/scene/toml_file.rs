@@ -45,6 +45,24 @@ mod tests {
     }
 
     #[test]
+    fn strength_model_round_trips_works() {
+        let default = toml::to_string(&Scene::default()).unwrap();
+        assert!(
+            !default.contains("strength_model") && !default.contains("flaws"),
+            "{default}"
+        );
+        let text = "strength_model = \"flaws\"\n[flaws]\nintrinsic_ratio = 1.5\n";
+        let s = Scene::from_toml(text, Path::new("f.toml")).unwrap();
+        assert_eq!(s.strength_model, crate::scene::StrengthModel::Flaws);
+        let back = toml::to_string(&s).unwrap();
+        assert!(
+            back.contains("strength_model = \"flaws\"") && back.contains("[flaws]"),
+            "{back}"
+        );
+        assert_eq!(Scene::from_toml(&back, Path::new("f.toml")).unwrap(), s);
+    }
+
+    #[test]
     fn precision_round_trips_works() {
         let s = Scene::from_toml("precision = \"f32\"\n", Path::new("p.toml")).unwrap();
         assert_eq!(s.precision, Precision::F32);

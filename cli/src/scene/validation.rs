@@ -20,7 +20,42 @@ fn positive(field: &str, x: f64) -> Result<(), Error> {
     }
 }
 
+/// The most flaws a specimen may expect (`lambda V`): beyond it the flaw
+/// model's set-up would take minutes and memory for nothing a mesh can
+/// resolve.
+pub const MAX_EXPECTED_FLAWS: f64 = 1e7;
+
 impl Scene {
+    /// The flaw model's checks (docs/theory.md#flaw-model): `[flaws]`
+    /// values finite and positive, only with `strength_model = "flaws"`,
+    /// and a flaw count the set-up can afford.
+    fn validate_flaws(&self) -> Result<(), Error> {
+        positive("flaws.ref_volume", self.flaws.ref_volume)?;
+        positive("flaws.intrinsic_ratio", self.flaws.intrinsic_ratio)?;
+        if self.strength_model != super::StrengthModel::Flaws {
+            if !self.flaws.is_default() {
+                return Err(invalid(
+                    "flaws",
+                    "applies to strength_model = \"flaws\" only; set it or drop the [flaws] section",
+                ));
+            }
+            return Ok(());
+        }
+        let p = self.flaw_params().validated()?;
+        let s = &self.specimen;
+        let n = p.expected_count([s.lx, s.ly, s.lz]);
+        if !(n <= MAX_EXPECTED_FLAWS) {
+            return Err(invalid(
+                "flaws.intrinsic_ratio",
+                format!(
+                    "gives {n:.3e} expected flaws in the specimen (lambda V, docs/theory.md#flaw-model), \
+                     more than {MAX_EXPECTED_FLAWS:e}; lower it or raise flaws.ref_volume"
+                ),
+            ));
+        }
+        Ok(())
+    }
+
     /// Rejects impossible values, naming the field.
     pub fn validate(&self) -> Result<(), Error> {
         let s = &self.specimen;
@@ -55,6 +90,7 @@ impl Scene {
         hfdem_kernel::CohesiveLaw::new(self.cohesive.params(), self.cohesive.softening())
             .map_err(|e| invalid("cohesive", e.to_string()))?;
         hfdem_kernel::Weibull::new(self.weibull.params()).map_err(|e| invalid("weibull", e.to_string()))?;
+        self.validate_flaws()?;
         let l = &self.loading;
         if !l.velocity.is_finite() || l.velocity == 0.0 {
             return Err(invalid(
