@@ -6,7 +6,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::Error;
 use crate::insertion::Region;
-use crate::scene::{Insertion, Scene};
+use crate::scene::{InsertedLaw, Insertion, Scene};
 use crate::study::spec::{Ensemble, RunSpec};
 
 /// End strain of the conforming runs (they never fail, so nothing else
@@ -57,11 +57,17 @@ impl InsertionStudy {
         scene.mesh.h = None;
         scene.mesh.file = None;
         scene.seed = seed;
+        // The base scene's `cohesive.inserted_law` is the extrinsic
+        // series' (the others insert nothing during the run).
         match series {
-            Series::Intrinsic => scene.cohesive.insertion = Insertion::Intrinsic,
+            Series::Intrinsic => {
+                scene.cohesive.insertion = Insertion::Intrinsic;
+                scene.cohesive.inserted_law = InsertedLaw::Rigid;
+            }
             Series::Extrinsic => scene.cohesive.insertion = Insertion::Extrinsic,
             Series::Conforming => {
                 scene.cohesive.insertion = Insertion::Intrinsic;
+                scene.cohesive.inserted_law = InsertedLaw::Rigid;
                 scene.cohesive.region = Region::None;
                 scene.loading.end_strain = scene.loading.end_strain.min(CONFORMING_END_STRAIN);
             }
@@ -166,6 +172,20 @@ mod tests {
         x_as_i.cohesive.insertion = Insertion::Intrinsic;
         assert_eq!(x_as_i, i);
         assert_eq!((i.seed, i.mesh.case), (7, 2));
+        for s in [&i, &x, &c] {
+            s.validate().unwrap();
+        }
+        // A base with the shifted law: the extrinsic series takes it, the
+        // others (which refuse it) do not.
+        let mut st = st;
+        st.ensemble.base.cohesive.inserted_law = InsertedLaw::Shifted;
+        let (i, x, c) = (
+            st.scene(Series::Intrinsic, 2, 7),
+            st.scene(Series::Extrinsic, 2, 7),
+            st.scene(Series::Conforming, 2, 7),
+        );
+        assert_eq!(x.cohesive.inserted_law, InsertedLaw::Shifted);
+        assert_eq!(i.cohesive.inserted_law, InsertedLaw::Rigid);
         for s in [&i, &x, &c] {
             s.validate().unwrap();
         }
