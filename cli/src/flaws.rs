@@ -163,10 +163,11 @@ pub fn specimen_strength(params: &FlawParams, flaws: &[Flaw], d: [f64; 3]) -> f6
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
-    fn paper() -> FlawParams {
+    /// Table 1 with the flaw defaults (the modules' tests share it).
+    pub(crate) fn paper() -> FlawParams {
         FlawParams {
             modulus: 11.0,
             scale: 440.0,

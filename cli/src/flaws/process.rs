@@ -55,16 +55,7 @@ pub fn generate(params: &FlawParams, size: [f64; 3], seed: u64) -> Vec<Flaw> {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn paper() -> FlawParams {
-        FlawParams {
-            modulus: 11.0,
-            scale: 440.0,
-            ref_volume: 1.875,
-            intrinsic_strength: 550.0,
-            toughness: FlawParams::toughness_of(335000.0, 0.23, 0.04),
-        }
-    }
+    use crate::flaws::tests::paper;
 
     #[test]
     fn generate_is_seeded_works() {

@@ -95,11 +95,17 @@ impl Extrinsic {
         new.inserted_energy = model.inserted_energy;
         if new.shifted {
             self.shift(model, &mut new, &old_of);
-            new.contributors = model.contributors.clone();
-            *model = new;
-            return Ok(());
+        } else {
+            self.hold_insertion_tractions(&mut new);
         }
-        // Elements not yet opened carry the traction of their insertion.
+        new.contributors = model.contributors.clone();
+        *model = new;
+        Ok(())
+    }
+
+    /// Rigid law: the elements of `new` not yet opened carry the traction
+    /// of their insertion ([`crate::solver::cohesive::Cohesive::initial`]).
+    fn hold_insertion_tractions<T: Real>(&self, new: &mut Model<T>) {
         let c = &mut new.cohesive;
         c.initial = c
             .source
@@ -117,9 +123,6 @@ impl Extrinsic {
                 t.map(T::from_f64)
             })
             .collect();
-        new.contributors = model.contributors.clone();
-        *model = new;
-        Ok(())
     }
 
     /// The opening offsets of the shifted elements of `new`
