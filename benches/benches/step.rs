@@ -37,7 +37,7 @@ fn model(case: u8) -> (Model, f64) {
     scene.mesh.case = case;
     let mesh = scene_mesh(&scene).unwrap();
     let cmesh = insert(&mesh, &scene.cohesive.region).unwrap();
-    let (mut model, _, _) = build_model(&scene, &cmesh).unwrap();
+    let mut model = build_model(&scene, &cmesh).unwrap().model;
     let dt = time_step(&scene, &model).dt;
     let strain = 0.3 * 440.0 / 335_000.0;
     for (u, x) in model.u.iter_mut().zip(&model.x0) {

@@ -170,7 +170,7 @@ pub fn run(args: &BenchArgs) -> Result<(), Error> {
         scene.validate()?;
         let mesh = scene_mesh(&scene)?;
         let cmesh = insert(&mesh, &scene.cohesive.region)?;
-        let (model, _, _) = build_model(&scene, &cmesh)?;
+        let model = build_model(&scene, &cmesh)?.model;
         let dt = time_step(&scene, &model).dt;
         let mut threads = vec![1];
         if all > 1 {

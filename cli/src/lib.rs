@@ -20,6 +20,7 @@ pub mod mesh_command;
 pub mod output;
 pub mod run;
 pub mod run_command;
+pub mod scaled_penalty;
 pub mod scene;
 pub mod solver;
 pub mod strength;

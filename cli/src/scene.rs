@@ -27,7 +27,7 @@ mod weibull;
 
 use serde::{Deserialize, Serialize};
 
-pub use cohesive::{CohesiveScene, InsertedLaw, Insertion, Integration, SofteningScene};
+pub use cohesive::{CohesiveScene, InsertedLaw, Insertion, Integration, PenaltyModel, SofteningScene};
 pub use flaws::{FlawScene, StrengthModel};
 pub use loading::Loading;
 pub use material::Material;

@@ -101,6 +101,36 @@ pub fn integrate_block<T: Real>(
     Ok(report)
 }
 
+/// Eqs. (1)-(6) over a block of points with size-scaled penalties: point
+/// `i` is integrated with its penalties multiplied by `scale[i]` (see
+/// [`CohesiveLaw::update_scaled`]); otherwise as [`integrate_block`].
+pub fn integrate_block_scaled<T: Real>(
+    law: &CohesiveLaw<T>,
+    scale: &[T],
+    input: BlockInput<'_, T>,
+    output: BlockOutput<'_, T>,
+) -> Result<BlockReport, BlockError> {
+    let n = input.strength.len();
+    if scale.len() != n
+        || input.opening.len() != n
+        || input.old.len() != n
+        || output.new.len() != n
+        || output.traction.len() != n
+    {
+        return Err(BlockError::Length);
+    }
+    let mut report = BlockReport::default();
+    let points = input.strength.iter().zip(scale).zip(input.opening).zip(input.old);
+    let outs = output.new.iter_mut().zip(output.traction.iter_mut());
+    for (i, ((((strength, c), opening), old), (new, traction))) in points.zip(outs).enumerate() {
+        let up = law.update_scaled(*strength, *c, old, opening);
+        *new = up.state;
+        *traction = up.traction;
+        report.record(i, up.status, new);
+    }
+    Ok(report)
+}
+
 /// Like [`integrate_block`], updating `state` in place (for callers that do
 /// not need the start-of-step state afterwards, such as an explicit loop).
 pub fn integrate_block_in_place<T: Real>(

@@ -9,7 +9,8 @@
 //!   for facets inserted when their traction reaches their strength:
 //!   no elastic branch, Camacho-Ortiz effective opening, power-law mixed
 //!   toughness, and the matching insertion criterion.
-//! - [`integrate_block`]: the batch entry point over `nblock` points.
+//! - [`integrate_block`]: the batch entry point over `nblock` points
+//!   ([`integrate_block_scaled`] with a penalty scale per point).
 //! - [`Weibull`]: facet strengths of Eq. (8), sampled by inverse transform
 //!   from any `rand_core` generator or from per-facet positions of a seeded
 //!   ChaCha12 stream.
@@ -45,6 +46,7 @@ pub mod strength;
 
 pub use block::{
     BlockError, BlockInput, BlockOutput, BlockReport, integrate_block, integrate_block_in_place,
+    integrate_block_scaled,
 };
 pub use extrinsic::ExtrinsicLaw;
 pub use law::{

@@ -11,6 +11,7 @@
 use hfdem_kernel::{
     BlockInput, BlockOutput, CohesiveLaw, CohesiveState, ExtrinsicLaw, LawParams, MIN_STRENGTH_FRACTION,
     Opening, PointStatus, Softening, StrengthError, Traction, Weibull, WeibullParams, integrate_block,
+    integrate_block_scaled,
 };
 
 /// Largest history length decoded from one input.
@@ -162,7 +163,9 @@ impl Default for History {
 /// for every step and point: damage never decreases and stays in [0, 1],
 /// the dissipated energy never decreases, the largest opening never
 /// decreases, no state component is NaN, no traction is NaN, and a
-/// rejected point keeps its state. Panics (which the fuzzer reports) if
+/// rejected point keeps its state; the same through the scaled entry
+/// point with a penalty scale per point, which at scale 1 gives the
+/// unscaled result. Panics (which the fuzzer reports) if
 /// an invariant breaks.
 pub fn damage_monotone(data: &[u8]) {
     let mut b = Bytes::new(data);
@@ -174,12 +177,35 @@ pub fn damage_monotone(data: &[u8]) {
     let scale = 2.0 * params.normal_toughness / params.normal_strength;
     let (fractions, steps) = history(&mut b, scale);
     let strengths = fractions.map(|f| f * limit);
+    // Penalty scales in [1e-7, 1e7] (outside [1e-6, 1e6] rejected), 1
+    // where the input is exhausted, so that older inputs also replay
+    // through the scaled entry point.
+    let scales: [f64; POINTS] = core::array::from_fn(|_| 10f64.powf(7.0 * b.signed_unit()));
+    let plain = monotone_pass(&law, &strengths, None, &steps);
+    let scaled = monotone_pass(&law, &strengths, Some(&scales), &steps);
+    for i in 0..POINTS {
+        if scales[i] == 1.0 {
+            assert_eq!(plain[i], scaled[i], "a unit scale changed point {i}");
+        }
+    }
+}
+
+/// One pass of [`damage_monotone`] through `integrate_block` or, with
+/// `scales`, `integrate_block_scaled`: the invariants at every step;
+/// returns the final states.
+fn monotone_pass(
+    law: &CohesiveLaw<f64>,
+    strengths: &[f64; POINTS],
+    scales: Option<&[f64; POINTS]>,
+    steps: &History,
+) -> [CohesiveState<f64>; POINTS] {
+    let limit = law.strength_limit();
     let mut old = [CohesiveState::default(); POINTS];
     let mut new = [CohesiveState::default(); POINTS];
     let mut traction = [Traction::default(); POINTS];
     for step in &steps.items[..steps.len] {
         let input = BlockInput {
-            strength: &strengths,
+            strength: strengths,
             opening: step,
             old: &old,
         };
@@ -187,7 +213,11 @@ pub fn damage_monotone(data: &[u8]) {
             new: &mut new,
             traction: &mut traction,
         };
-        let report = integrate_block(&law, input, output).expect("equal lengths");
+        let report = match scales {
+            None => integrate_block(law, input, output),
+            Some(c) => integrate_block_scaled(law, c, input, output),
+        }
+        .expect("equal lengths");
         assert_eq!(report.ok + report.non_finite + report.invalid_strength, POINTS);
         for i in 0..POINTS {
             let (o, n, t) = (&old[i], &new[i], &traction[i]);
@@ -196,12 +226,14 @@ pub fn damage_monotone(data: &[u8]) {
                 !t.normal.is_nan() && !t.shear1.is_nan() && !t.shear2.is_nan(),
                 "NaN traction {t:?}"
             );
-            if strengths[i] > limit {
+            let c = scales.map_or(1.0, |c| c[i]);
+            if strengths[i] > limit * c.sqrt() || !(1e-6..=1e6).contains(&c) {
                 assert_eq!(n, o);
             }
         }
         old = new;
     }
+    old
 }
 
 /// Relative slack of the bounds checked by [`extrinsic_law`].

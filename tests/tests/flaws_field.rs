@@ -127,7 +127,7 @@ fn flaw_field_is_mesh_independent() {
         let fs = facet_strengths(&params, size, scene.seed, c);
         assert_eq!(fs.flaws, generate(&params, size, scene.seed));
         // The run's set-up uses these strengths (none above the law's cap).
-        let (_, run) = hfdem::run::facet_strengths(&scene, c).unwrap();
+        let (_, run) = hfdem::run::facet_strengths(&scene, c, &[]).unwrap();
         assert_eq!(run.strength, fs.strength);
         assert_eq!(run.capped, 0);
 
@@ -303,7 +303,7 @@ fn bad_flaw_input_fails_naming_field() {
     );
     let c = case_mesh(1);
     let w = hfdem_kernel::Weibull::new(Scene::default().weibull.params()).unwrap();
-    let (_, eq8) = hfdem::run::facet_strengths(&Scene::default(), &c).unwrap();
+    let (_, eq8) = hfdem::run::facet_strengths(&Scene::default(), &c, &[]).unwrap();
     assert_eq!(
         eq8.strength,
         hfdem::strength::assign_strengths(&c, &w, 1).unwrap()

@@ -83,6 +83,7 @@ fn one_plane_dissipates_g1c_area_and_follows_the_kernel() {
         law,
         strength: &strength,
         integration: Rule::Nodal,
+        scale: &[],
     };
     let mut model = Model::new(&cmesh, spec).unwrap();
     let (omega2, _) = model.omega2_power(5000, 1e-9);

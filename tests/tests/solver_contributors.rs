@@ -69,7 +69,7 @@ const K: f64 = 100.0;
 fn model() -> (Model, f64) {
     let scene = Scene::default();
     let cmesh = insert(&scene_mesh(&scene).unwrap(), &scene.cohesive.region).unwrap();
-    let (model, _, _) = build_model(&scene, &cmesh).unwrap();
+    let model = build_model(&scene, &cmesh).unwrap().model;
     let dt = time_step(&scene, &model).dt;
     (model, dt)
 }

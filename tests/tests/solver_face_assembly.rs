@@ -94,7 +94,7 @@ fn case2() -> Model {
     let mut scene = Scene::default();
     scene.mesh.case = 2;
     let cmesh = insert(&scene_mesh(&scene).unwrap(), &scene.cohesive.region).unwrap();
-    let (model, _, _) = build_model(&scene, &cmesh).unwrap();
+    let model = build_model(&scene, &cmesh).unwrap().model;
     assert!(model.faces.is_some(), "a fully split mesh gets the face assembly");
     assert!(model.parts.len() >= 3, "{} parts", model.parts.len());
     model

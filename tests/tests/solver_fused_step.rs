@@ -103,7 +103,7 @@ fn case2() -> (Model, f64) {
     let mut scene = Scene::default();
     scene.mesh.case = 2;
     let cmesh = insert(&scene_mesh(&scene).unwrap(), &scene.cohesive.region).unwrap();
-    let (model, _, _) = build_model(&scene, &cmesh).unwrap();
+    let model = build_model(&scene, &cmesh).unwrap().model;
     let dt = time_step(&scene, &model).dt;
     assert!(model.parts.len() >= 3, "{} parts", model.parts.len());
     (model, dt)

@@ -112,7 +112,7 @@ fn run_checked(name: &str, scene: &Scene) -> RunResult {
 
 fn critical_step(scene: &Scene) -> f64 {
     let cmesh = insert(&scene_mesh(scene).unwrap(), &scene.cohesive.region).unwrap();
-    let (model, _, _) = build_model(scene, &cmesh).unwrap();
+    let model = build_model(scene, &cmesh).unwrap().model;
     time_step(scene, &model).critical
 }
 
@@ -204,7 +204,7 @@ fn ten_metres_per_second_fragments() {
     assert!((r.summary.fragment_volume_total - r.summary.volume).abs() < 1e-9 * r.summary.volume);
     // The same model driven to 1 % strain by hand.
     let cmesh = insert(&scene_mesh(&scene).unwrap(), &scene.cohesive.region).unwrap();
-    let (mut model, _, _) = build_model(&scene, &cmesh).unwrap();
+    let mut model = build_model(&scene, &cmesh).unwrap().model;
     let dt = time_step(&scene, &model).dt;
     let drive = drive(&scene, &model);
     let [lx, ly, lz] = model.size;

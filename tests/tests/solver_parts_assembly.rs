@@ -30,7 +30,7 @@ fn parts_and_slots_match_one_part() {
     let mut scene = Scene::default();
     scene.mesh.case = 2;
     let cmesh = insert(&scene_mesh(&scene).unwrap(), &scene.cohesive.region).unwrap();
-    let (mut parts, _, _) = build_model(&scene, &cmesh).unwrap();
+    let mut parts = build_model(&scene, &cmesh).unwrap().model;
     assert!(parts.parts.len() >= 3, "{} parts", parts.parts.len());
     let crossing = parts.cohesive.len() - parts.cross_cohesive;
     assert!(crossing > 100, "{crossing} crossing elements");
@@ -44,6 +44,7 @@ fn parts_and_slots_match_one_part() {
         law: parts.law,
         strength: &strength,
         integration: scene.cohesive.integration.into(),
+        scale: &[],
     };
     let mut one = Model::with_part_tets(&cmesh, spec, usize::MAX).unwrap();
     assert!(parts.faces.is_some() && one.faces.is_some());

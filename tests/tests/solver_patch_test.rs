@@ -61,6 +61,7 @@ fn check(region: Region, integration: Integration) {
         law,
         strength: &strength,
         integration: integration.into(),
+        scale: &[],
     };
     let mut model = Model::new(&cmesh, spec).unwrap();
     for (u, x) in model.u.iter_mut().zip(&model.x0) {

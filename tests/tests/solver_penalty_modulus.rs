@@ -4,7 +4,9 @@
 //!
 //! Geometry: the paper's specimen 1.5 x 0.5 x 2.5 mm, Case 1 mesh (681
 //! tets), Table 1 material; cohesive elements on every interior facet
-//! (nodal rule) with K1 = K2 = 4.6e7 N/mm^3 x 1 and x 10, and none at all.
+//! (nodal rule) with K1 = K2 = 4.6e7 N/mm^3 x 1 and x 10, and none at all;
+//! then Cases 1 and 2 (3478 tets) with the table's penalty and with the
+//! size-scaled one, K1 = K2 = alpha E / h (docs/theory.md#size-scaled-penalty).
 //!
 //! Boundary conditions: the solver's (bottom u_z = 0 with the two pins,
 //! top face u_z = d); static equilibrium found by conjugate gradients with
@@ -25,10 +27,20 @@
 //!   most that one;
 //! - E_app(K x 10) > E_app(K x 1), and the penalty compliance 1/E_app - 1/E
 //!   falls about tenfold (between 8 and 10.5 x: it is a 1/K term to
-//!   first order).
+//!   first order);
+//! - with the table's K the penalty compliance grows as the mesh is refined
+//!   (facet area per volume ~ 1/h): from Case 1 to Case 2 it doubles
+//!   (measured 1.97 x) and E_app falls by 4.2 %; with K = alpha E / h
+//!   (alpha = 50) it would stay put if the two meshes had the same shape
+//!   factor (facet area per volume times h); they do not quite (measured
+//!   1.17 x), but E_app changes by 0.45 %. Asserted: the scaled ratio is
+//!   at least four times closer to 1 than the table's, and E_app changes
+//!   by less than 1 % with the scaled penalty and by more than 3 % with
+//!   the table's; the series bound holds with each element's own K.
 
 use hfdem::insertion::{Region, insert};
 use hfdem::run::scene_mesh;
+use hfdem::scaled_penalty::scaled_penalty;
 use hfdem::scene::Scene;
 use hfdem::solver::cohesive::Rule;
 use hfdem::solver::{Model, ModelSpec, bc};
@@ -40,14 +52,41 @@ struct Measured {
     iterations: usize,
 }
 
-/// Static E_app by CG on the free dofs; `factor` scales K1 and K2.
-fn apparent_modulus(region: Region, factor: f64) -> Measured {
-    let scene = Scene::default();
+/// The cohesive penalty of a measurement.
+#[derive(Debug, Clone, Copy)]
+enum Penalty {
+    /// The table's K1 and K2 times the factor.
+    Table(f64),
+    /// K1 = K2 = alpha E / h per element.
+    Scaled(f64),
+}
+
+/// Static E_app by CG on the free dofs of Table 2 case `case`.
+fn apparent_modulus(case: u8, region: Region, penalty: Penalty) -> Measured {
+    let mut scene = Scene::default();
+    scene.mesh.case = case;
     let mesh = scene_mesh(&scene).unwrap();
     let cmesh = insert(&mesh, &region).unwrap();
     let mut params = scene.cohesive.params();
+    let factor = match penalty {
+        Penalty::Table(f) => f,
+        Penalty::Scaled(_) => 1.0,
+    };
     params.normal_stiffness *= factor;
     params.shear_stiffness *= factor;
+    let scale = match penalty {
+        Penalty::Table(_) => Vec::new(),
+        Penalty::Scaled(alpha) => {
+            scaled_penalty(
+                &cmesh,
+                alpha,
+                scene.material.youngs_modulus,
+                params.normal_stiffness,
+            )
+            .unwrap()
+            .scale
+        }
+    };
     let law = CohesiveLaw::new(params, scene.cohesive.softening()).unwrap();
     let strength = vec![scene.cohesive.normal_strength; cmesh.cohesive.len()];
     let e = scene.elastic();
@@ -58,6 +97,7 @@ fn apparent_modulus(region: Region, factor: f64) -> Measured {
             law,
             strength: &strength,
             integration: Rule::Nodal,
+            scale: &scale,
         },
     )
     .unwrap();
@@ -154,9 +194,13 @@ fn apparent_modulus(region: Region, factor: f64) -> Measured {
     let compliance: f64 = cmesh
         .cohesive
         .iter()
-        .map(|c| {
+        .enumerate()
+        .map(|(i, c)| {
             let nz2 = c.normal[2] * c.normal[2];
-            c.area * (nz2 * nz2 / params.normal_stiffness + nz2 * (1.0 - nz2) / params.shear_stiffness)
+            let k = scale.get(i).copied().unwrap_or(1.0);
+            c.area
+                * (nz2 * nz2 / (k * params.normal_stiffness)
+                    + nz2 * (1.0 - nz2) / (k * params.shear_stiffness))
         })
         .sum::<f64>()
         / volume;
@@ -170,9 +214,9 @@ fn apparent_modulus(region: Region, factor: f64) -> Measured {
 #[test]
 fn penalty_compliance_lowers_the_modulus_and_vanishes_with_k1() {
     let e = Scene::default().material.youngs_modulus;
-    let none = apparent_modulus(Region::None, 1.0);
-    let k1 = apparent_modulus(Region::All, 1.0);
-    let k10 = apparent_modulus(Region::All, 10.0);
+    let none = apparent_modulus(1, Region::None, Penalty::Table(1.0));
+    let k1 = apparent_modulus(1, Region::All, Penalty::Table(1.0));
+    let k10 = apparent_modulus(1, Region::All, Penalty::Table(10.0));
     for (name, m) in [("no cohesive", &none), ("K1 x 1", &k1), ("K1 x 10", &k10)] {
         println!(
             "{name}: E_app = {:.1} MPa = {:.5} E, series estimate {:.1} MPa = {:.5} E, {} CG iterations",
@@ -201,4 +245,47 @@ fn penalty_compliance_lowers_the_modulus_and_vanishes_with_k1() {
     }
     assert!(k10.modulus > k1.modulus);
     assert!(ratio > 8.0 && ratio < 10.5, "penalty compliance ratio {ratio}");
+}
+
+#[test]
+fn scaled_penalty_keeps_the_compliance_as_the_mesh_is_refined() {
+    let e = Scene::default().material.youngs_modulus;
+    let compliance = |m: &Measured| 1.0 / m.modulus - 1.0 / e;
+    let mut ratio = Vec::new();
+    let mut change = Vec::new();
+    for penalty in [Penalty::Table(1.0), Penalty::Scaled(50.0)] {
+        let [c1, c2] = [1, 2].map(|case| apparent_modulus(case, Region::All, penalty));
+        for (case, m) in [(1, &c1), (2, &c2)] {
+            println!(
+                "{penalty:?}, Case {case}: E_app = {:.1} MPa = {:.5} E, series estimate {:.5} E, {} CG iterations",
+                m.modulus,
+                m.modulus / e,
+                m.series / e,
+                m.iterations
+            );
+            assert!(m.modulus < e, "{} not below E", m.modulus);
+            assert!(
+                m.modulus >= m.series * (1.0 - 1e-6),
+                "{penalty:?}, Case {case}: {} below the series bound {}",
+                m.modulus,
+                m.series
+            );
+        }
+        let r = compliance(&c2) / compliance(&c1);
+        let dm = c2.modulus / c1.modulus - 1.0;
+        println!(
+            "{penalty:?}: penalty compliance Case 2 / Case 1 = {r:.3}, E_app change {:+.2} %",
+            100.0 * dm
+        );
+        ratio.push(r);
+        change.push(dm.abs());
+    }
+    assert!(
+        (ratio[1] - 1.0).abs() < (ratio[0] - 1.0).abs() / 4.0,
+        "compliance ratios: table {}, scaled {}",
+        ratio[0],
+        ratio[1]
+    );
+    assert!(change[0] > 0.03, "table penalty: E_app change {}", change[0]);
+    assert!(change[1] < 0.01, "scaled penalty: E_app change {}", change[1]);
 }

@@ -49,6 +49,7 @@ fn arrival(lateral_fixed: bool) -> Arrival {
         law: CohesiveLaw::new(scene.cohesive.params(), scene.cohesive.softening()).unwrap(),
         strength: &[],
         integration: Rule::Nodal,
+        scale: &[],
     };
     let mut model = Model::new(&cmesh, spec).unwrap();
     if lateral_fixed {

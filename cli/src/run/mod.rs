@@ -71,14 +71,14 @@ pub fn run(scene: &Scene, progress: &mut dyn Progress, write: bool) -> Result<Ru
     let started = std::time::Instant::now();
     let mesh = scene_mesh(scene)?;
     let cmesh = insert(&mesh, &scene.cohesive.region)?;
-    let (extrinsic, model, facet_strength_range, capped) = match scene.cohesive.insertion {
+    let (extrinsic, model, facet_strength_range, capped, penalty) = match scene.cohesive.insertion {
         Insertion::Intrinsic => {
-            let (model, range, capped) = build_model(scene, &cmesh)?;
-            (None, model, range, capped)
+            let built = build_model(scene, &cmesh)?;
+            (None, built.model, built.range, built.capped, built.penalty)
         }
         Insertion::Extrinsic => {
             let (x, model, range, capped) = build_extrinsic(scene, &mesh, &cmesh)?;
-            (Some(x), model, range, capped)
+            (Some(x), model, range, capped, None)
         }
     };
     let setup = Setup {
@@ -88,6 +88,7 @@ pub fn run(scene: &Scene, progress: &mut dyn Progress, write: bool) -> Result<Ru
         facet_strength_range,
         capped,
         extrinsic,
+        penalty,
     };
     match scene.precision {
         Precision::F64 => simulate(scene, model, setup, progress, write),
@@ -111,6 +112,7 @@ fn simulate<T: Real>(
         capped,
         time_step: ts,
         extrinsic,
+        penalty,
     } = setup;
     let [lx, ly, lz] = model.size;
     let area = lx * ly;
@@ -186,6 +188,7 @@ fn simulate<T: Real>(
         memory_bytes: model.memory_bytes(),
         insertion: stepper.insertion(),
         final_dt: stepper.insertion().map(|_| stepper.dt()),
+        penalty,
     };
     if write {
         write_outputs(&out.dir, scene, &rows, &summary, &snapshots)?;

@@ -12,7 +12,8 @@ use crate::flaws;
 use crate::gmsh::read_msh;
 use crate::insertion::CohesiveMesh;
 use crate::mesh::{BoxMethod, BoxSpec, TetMesh, box_mesh, paper_case};
-use crate::scene::{Scene, StepRule, StrengthModel};
+use crate::scaled_penalty::{PenaltyReport, scaled_penalty};
+use crate::scene::{PenaltyModel, Scene, StepRule, StrengthModel};
 use crate::solver::extrinsic::{Extrinsic, ExtrinsicSpec};
 use crate::solver::{Model, ModelSpec};
 use crate::strength::assign_strengths;
@@ -49,6 +50,8 @@ pub struct Setup {
     pub time_step: TimeStep,
     /// Extrinsic insertion, if the scene asks for it.
     pub extrinsic: Option<Extrinsic>,
+    /// The scaled penalty's report, if the scene asks for it.
+    pub penalty: Option<PenaltyReport>,
 }
 
 /// Builds the tet mesh a scene asks for.
@@ -92,17 +95,49 @@ pub fn drive<T: Real>(scene: &Scene, model: &Model<T>) -> Drive {
     Drive::new(&scene.loading, model.size[2] / scene.elastic().wave_speed())
 }
 
+/// The intrinsic model of a scene and what building it found.
+#[derive(Debug)]
+pub struct Built {
+    /// The model.
+    pub model: Model,
+    /// Smallest and largest sampled facet strength (MPa).
+    pub range: [f64; 2],
+    /// Facet strengths capped to the law's limit (at the element's
+    /// penalty with the scaled penalty).
+    pub capped: usize,
+    /// The scaled penalty's report (`cohesive.penalty = "scaled"`).
+    pub penalty: Option<PenaltyReport>,
+}
+
 /// The model of a scene's cohesive mesh, with the smallest and largest
-/// sampled facet strengths and the number capped to the law's limit.
-pub fn build_model(scene: &Scene, cmesh: &CohesiveMesh) -> Result<(Model, [f64; 2], usize), Error> {
-    let (law, strengths) = facet_strengths(scene, cmesh)?;
+/// sampled facet strengths, the number capped to the law's limit and,
+/// with `cohesive.penalty = "scaled"`, the penalty of each element
+/// (docs/theory.md#size-scaled-penalty).
+pub fn build_model(scene: &Scene, cmesh: &CohesiveMesh) -> Result<Built, Error> {
+    let scaled = match scene.cohesive.penalty {
+        PenaltyModel::Table => None,
+        PenaltyModel::Scaled => Some(scaled_penalty(
+            cmesh,
+            scene.cohesive.penalty_alpha,
+            scene.material.youngs_modulus,
+            scene.cohesive.normal_stiffness,
+        )?),
+    };
+    let scale = scaled.as_ref().map_or(&[][..], |p| &p.scale);
+    let (law, strengths) = facet_strengths(scene, cmesh, scale)?;
     let spec = ModelSpec {
         elastic: scene.elastic(),
         law,
         strength: &strengths.strength,
         integration: scene.cohesive.integration.into(),
+        scale,
     };
-    Ok((Model::new(cmesh, spec)?, strengths.range, strengths.capped))
+    Ok(Built {
+        model: Model::new(cmesh, spec)?,
+        range: strengths.range,
+        capped: strengths.capped,
+        penalty: scaled.map(|p| p.report),
+    })
 }
 
 /// The strengths of a cohesive mesh's facets (Eq. 8 or the flaw model),
@@ -120,10 +155,14 @@ pub struct FacetStrengths {
 /// The scene's law and the strengths of `cmesh`'s facets: Eq. (8)
 /// (`strength_model = "weibull"`) or the flaw model of the specimen box
 /// (`"flaws"`, docs/theory.md#flaw-model); the same for intrinsic and
-/// extrinsic insertion with the same seed.
+/// extrinsic insertion with the same seed. Each is capped to the range
+/// the law admits at its element's penalty: `scale` holds the factor on
+/// the law's penalties of each element (the scaled penalty, whose limit
+/// is `sqrt(c)` times the law's), or is empty.
 pub fn facet_strengths(
     scene: &Scene,
     cmesh: &CohesiveMesh,
+    scale: &[f64],
 ) -> Result<(CohesiveLaw<f64>, FacetStrengths), Error> {
     let law = CohesiveLaw::new(scene.cohesive.params(), scene.cohesive.softening())?;
     let mut strength = match scene.strength_model {
@@ -143,9 +182,12 @@ pub fn facet_strengths(
     let limit = law.strength_limit();
     let floor = limit * hfdem_kernel::MIN_STRENGTH_FRACTION;
     let mut capped = 0;
-    for s in &mut strength {
-        if !law.admits(*s) {
-            *s = s.clamp(floor, limit);
+    for (e, s) in strength.iter_mut().enumerate() {
+        let c = scale.get(e).copied().unwrap_or(1.0);
+        // c = 1 is exactly `law.admits`.
+        let (lo, hi) = (floor * c, limit * c.sqrt());
+        if !(*s >= lo && *s <= hi) {
+            *s = s.clamp(lo, hi);
             capped += 1;
         }
     }
@@ -169,7 +211,7 @@ pub fn build_extrinsic(
     mesh: &TetMesh,
     candidates: &CohesiveMesh,
 ) -> Result<(Extrinsic, Model, [f64; 2], usize), Error> {
-    let (law, strengths) = facet_strengths(scene, candidates)?;
+    let (law, strengths) = facet_strengths(scene, candidates, &[])?;
     let spec = ExtrinsicSpec {
         elastic: scene.elastic(),
         law,

@@ -99,6 +99,10 @@ pub struct Summary {
     /// contact-bounded step once a crack closed (extrinsic insertion).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub final_dt: Option<f64>,
+    /// With `cohesive.penalty = "scaled"`: alpha, the element heights and
+    /// the penalties they gave.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub penalty: Option<crate::scaled_penalty::PenaltyReport>,
 }
 
 /// Geometry of the failed facets: one main crack perpendicular to z shows
@@ -225,6 +229,7 @@ pub(crate) mod fixture {
             memory_bytes: 0,
             insertion: None,
             final_dt: None,
+            penalty: None,
         }
     }
 }

@@ -66,6 +66,35 @@ impl From<InsertedLaw> for crate::solver::extrinsic::InsertedLaw {
     }
 }
 
+/// The penalty stiffnesses of the cohesive elements (`cohesive.penalty`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum PenaltyModel {
+    /// Every element has `normal_stiffness` and `shear_stiffness` (Table
+    /// 1; default).
+    #[default]
+    Table,
+    /// Size-scaled: an element of height `h` (the mean of its two tets'
+    /// heights over it, `3 V / A`) has `K1 = penalty_alpha E / h` and
+    /// `K2 = K1 shear_stiffness / normal_stiffness`, so the compliance it
+    /// adds per unit length does not grow as the mesh is refined
+    /// (docs/theory.md#size-scaled-penalty). Intrinsic insertion only.
+    Scaled,
+}
+
+impl PenaltyModel {
+    fn is_table(&self) -> bool {
+        *self == PenaltyModel::Table
+    }
+}
+
+/// Default `cohesive.penalty_alpha`: see docs/theory.md#size-scaled-penalty.
+pub const PENALTY_ALPHA: f64 = 50.0;
+
+fn is_default_alpha(a: &f64) -> bool {
+    *a == PENALTY_ALPHA
+}
+
 /// Softening branch, by name.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -118,6 +147,14 @@ pub struct CohesiveScene {
     /// With extrinsic insertion, the law of the inserted facets:
     /// `"rigid"` (default) or `"shifted"`.
     pub inserted_law: InsertedLaw,
+    /// `"table"` (default: `normal_stiffness`, `shear_stiffness`) or
+    /// `"scaled"` (`K1 = penalty_alpha E / h` per element).
+    #[serde(skip_serializing_if = "PenaltyModel::is_table")]
+    pub penalty: PenaltyModel,
+    /// alpha of the scaled penalty `K1 = alpha E / h` (dimensionless,
+    /// used with `penalty = "scaled"`).
+    #[serde(skip_serializing_if = "is_default_alpha")]
+    pub penalty_alpha: f64,
 }
 
 impl Default for CohesiveScene {
@@ -136,6 +173,8 @@ impl Default for CohesiveScene {
             region: Region::All,
             insertion: Insertion::Intrinsic,
             inserted_law: InsertedLaw::Rigid,
+            penalty: PenaltyModel::Table,
+            penalty_alpha: PENALTY_ALPHA,
         }
     }
 }

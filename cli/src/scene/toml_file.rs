@@ -63,6 +63,24 @@ mod tests {
     }
 
     #[test]
+    fn scaled_penalty_round_trips_works() {
+        let default = toml::to_string(&Scene::default()).unwrap();
+        assert!(!default.contains("penalty"), "{default}");
+        let text = "[cohesive]\npenalty = \"scaled\"\npenalty_alpha = 80.0\n";
+        let s = Scene::from_toml(text, Path::new("p.toml")).unwrap();
+        assert_eq!(s.cohesive.penalty, crate::scene::PenaltyModel::Scaled);
+        assert_eq!(s.cohesive.penalty_alpha, 80.0);
+        let back = toml::to_string(&s).unwrap();
+        assert!(
+            back.contains("penalty = \"scaled\"") && back.contains("penalty_alpha = 80.0"),
+            "{back}"
+        );
+        assert_eq!(Scene::from_toml(&back, Path::new("p.toml")).unwrap(), s);
+        let e = Scene::from_toml("[cohesive]\npenalty = \"size\"\n", Path::new("p.toml")).unwrap_err();
+        assert!(e.to_string().contains("p.toml"), "{e}");
+    }
+
+    #[test]
     fn precision_round_trips_works() {
         let s = Scene::from_toml("precision = \"f32\"\n", Path::new("p.toml")).unwrap();
         assert_eq!(s.precision, Precision::F32);

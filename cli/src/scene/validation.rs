@@ -162,6 +162,23 @@ impl Scene {
                 "applies to extrinsic insertion only; set cohesive.insertion = \"extrinsic\" or drop it",
             ));
         }
+        if self.cohesive.penalty == super::PenaltyModel::Scaled {
+            if self.cohesive.insertion != super::Insertion::Intrinsic {
+                return Err(invalid(
+                    "cohesive.penalty",
+                    "the scaled penalty applies to intrinsic insertion only (extrinsic elements \
+                     enter with the traction of the bulk and add no compliance before); drop it or \
+                     set cohesive.insertion = \"intrinsic\"",
+                ));
+            }
+            let a = self.cohesive.penalty_alpha;
+            if !(a.is_finite() && a > 0.0) {
+                return Err(invalid(
+                    "cohesive.penalty_alpha",
+                    format!("must be finite and positive (got {a})"),
+                ));
+            }
+        }
         if let Region::Slab { axis, .. } = self.cohesive.region
             && axis > 2
         {

@@ -60,6 +60,7 @@ impl<T: Real> Model<T> {
             limit2: &c.limit2,
             initial: &c.initial,
             offset: &c.offset,
+            scale: &c.scale,
             integration,
         };
         // Disjoint slices per part: node forces, slots, and the states and
@@ -206,6 +207,7 @@ impl<T: Real> Model<T> {
                 weight: &c.weight,
                 strength: &c.strength,
                 limit2: &c.limit2,
+                scale: &c.scale,
             },
         };
         let isa = faces.isa;
@@ -452,6 +454,7 @@ struct CohesiveArrays<'a, T> {
     limit2: &'a [T],
     initial: &'a [[T; 3]],
     offset: &'a [[T; 3]],
+    scale: &'a [T],
     integration: Rule,
 }
 
@@ -471,7 +474,8 @@ impl<'a, T: Real> CohesiveArrays<'a, T> {
             elastic,
             limit2: &self.limit2[r.clone()],
             initial: self.initial.get(r.clone()).unwrap_or(&[]),
-            offset: self.offset.get(r).unwrap_or(&[]),
+            offset: self.offset.get(r.clone()).unwrap_or(&[]),
+            scale: self.scale.get(r).unwrap_or(&[]),
             integration: self.integration,
         }
     }

@@ -30,6 +30,9 @@ pub struct ModelSpec<'a> {
     pub strength: &'a [f64],
     /// Facet rule.
     pub integration: Rule,
+    /// Penalty scale of each cohesive element (the size-scaled penalty,
+    /// docs/theory.md#size-scaled-penalty), or empty for the law's own.
+    pub scale: &'a [f64],
 }
 
 impl Model<f64> {
@@ -46,6 +49,16 @@ impl Model<f64> {
     /// [`PART_TETS`] (`usize::MAX`: one part, nothing crosses; for
     /// checking the part assembly against a single part).
     pub fn with_part_tets(mesh: &CohesiveMesh, spec: ModelSpec<'_>, part_tets: usize) -> Result<Self, Error> {
+        if !spec.scale.is_empty() && spec.scale.len() != mesh.cohesive.len() {
+            return Err(Error::InvalidValue {
+                field: "penalty scales".into(),
+                reason: format!(
+                    "{} scales for {} cohesive elements",
+                    spec.scale.len(),
+                    mesh.cohesive.len()
+                ),
+            });
+        }
         if spec.strength.len() != mesh.cohesive.len() {
             return Err(Error::InvalidValue {
                 field: "strengths".into(),
@@ -300,6 +313,7 @@ pub fn group_cohesive(
         source: order.clone(),
         initial: Vec::new(),
         offset: Vec::new(),
+        scale: Vec::with_capacity(if spec.scale.is_empty() { 0 } else { m }),
         integration: spec.integration,
     };
     let mut counts = vec![0usize; 2 * n_parts];
@@ -313,8 +327,11 @@ pub fn group_cohesive(
         cohesive.weight.push(c.area / 3.0);
         let s = spec.strength[*e as usize];
         cohesive.strength.extend([s; POINTS]);
-        let (d1, ds) = spec.law.pure_onsets(s);
+        let c = spec.scale.get(*e as usize).copied();
+        // Eq. (4) at the element's penalty: delta^0 = s / (c K).
+        let (d1, ds) = spec.law.pure_onsets(s / c.unwrap_or(1.0));
         cohesive.limit2.push(d1.min(ds).powi(2));
+        cohesive.scale.extend(c);
     }
     let mut start = 0;
     for (part, count) in parts.iter_mut().zip(&counts) {

@@ -102,23 +102,34 @@ impl Model<f64> {
         let limit = law.strength_limit();
         let floor = limit * U::from_f64(MIN_STRENGTH_FRACTION);
         let c = &self.cohesive;
+        let to = |x: f64| U::from_f64(x);
+        let scale: Vec<U> = c.scale.iter().map(|x| to(*x)).collect();
         let strength: Vec<U> = c
             .strength
             .iter()
-            .map(|s| {
+            .enumerate()
+            .map(|(p, s)| {
                 let s = U::from_f64(*s);
-                if law.admits(s) { s } else { s.max(floor).min(limit) }
+                // A scaled penalty snaps back at sqrt(c) times the limit.
+                let (admitted, limit) = match scale.get(p / POINTS) {
+                    None => (law.admits(s), limit),
+                    Some(c) => {
+                        let l = limit * c.sqrt();
+                        (s >= floor * *c && s <= l, l)
+                    }
+                };
+                if admitted { s } else { s.max(floor).min(limit) }
             })
             .collect();
         let limit2: Vec<U> = strength
             .chunks(POINTS)
-            .map(|s| {
-                let (d1, ds) = law.pure_onsets(s[0]);
+            .enumerate()
+            .map(|(e, s)| {
+                let (d1, ds) = law.pure_onsets(s[0] / scale.get(e).copied().unwrap_or(U::ONE));
                 let d = d1.min(ds);
                 d * d
             })
             .collect();
-        let to = |x: f64| U::from_f64(x);
         let state: Vec<CohesiveState<U>> = c
             .state
             .iter()
@@ -150,6 +161,7 @@ impl Model<f64> {
             source: c.source.clone(),
             initial: c.initial.iter().map(|t| t.map(to)).collect(),
             offset: c.offset.iter().map(|t| t.map(to)).collect(),
+            scale,
             integration: c.integration,
         };
         let extrinsic = match &self.extrinsic {
@@ -240,6 +252,7 @@ impl<T: Real> Model<T> {
             + bytes(&c.state)
             + bytes(&c.elastic)
             + bytes(&c.limit2)
+            + bytes(&c.scale)
             + bytes(&c.source)
             + bytes(&c.initial)
             + bytes(&c.offset)

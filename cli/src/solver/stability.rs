@@ -67,7 +67,9 @@ impl Model<f64> {
         for (e, nodes) in c.nodes.iter().enumerate() {
             // Point stiffness K1 n n^T + K2 (t1 t1^T + t2 t2^T), times w;
             // nodal rule: node pair k only; Gauss: spread over all pairs.
-            let block = penalty.matrix(&Frame::of_triangle(&c.x0[e]));
+            let block = penalty
+                .scaled(c.scale.get(e).copied().unwrap_or(1.0))
+                .matrix(&Frame::of_triangle(&c.x0[e]));
             let abs_row = block.map(|r| r.iter().map(|v| v.abs()).sum::<f64>());
             let w = c.weight[e];
             // Each node couples to itself and its partner (nodal rule), or
@@ -105,10 +107,11 @@ impl Model<f64> {
             let frame = Frame::of_triangle(&c.x0[e]);
             let jump: [[f64; 3]; 3] =
                 [0, 1, 2].map(|k| [0, 1, 2].map(|d| z[nodes[3 + k] as usize][d] - z[nodes[k] as usize][d]));
-            let t = c
-                .integration
-                .points(&gauss, jump)
-                .map(|d| penalty.traction_in(&frame, d));
+            let t = c.integration.points(&gauss, jump).map(|d| {
+                penalty
+                    .scaled(c.scale.get(e).copied().unwrap_or(1.0))
+                    .traction_in(&frame, d)
+            });
             let f = c.integration.spread(&gauss, c.weight[e], &t);
             for (v, fv) in nodes.iter().zip(&f) {
                 for d in 0..3 {

@@ -29,6 +29,8 @@ mod state;
 mod update;
 
 #[cfg(test)]
+mod scaled_tests;
+#[cfg(test)]
 mod tests;
 
 use mixed_mode::Criterion;

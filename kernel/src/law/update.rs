@@ -6,11 +6,12 @@ use crate::real::Real;
 impl<T: Real> CohesiveLaw<T> {
     /// Eq. (1) with the Macaulay split: `t = (1-D) K delta`, except that a
     /// closing normal opening carries the undamaged contact traction `K1 d1`.
+    /// `scale` multiplies both penalties (1 for the law's own).
     #[inline(always)]
-    fn traction_at(&self, damage: T, opening: &Opening<T>) -> Traction<T> {
+    fn traction_at(&self, damage: T, scale: T, opening: &Opening<T>) -> Traction<T> {
         let keep = T::ONE - damage;
-        let k1 = self.params.normal_stiffness;
-        let k2 = self.params.shear_stiffness;
+        let k1 = self.params.normal_stiffness * scale;
+        let k2 = self.params.shear_stiffness * scale;
         let dn = opening.normal;
         Traction {
             // (keep * K) first: a failed point gives 0, never 0 * inf.
@@ -36,7 +37,57 @@ impl<T: Real> CohesiveLaw<T> {
     /// unchanged, return zero traction and are reported in `status`.
     #[inline]
     pub fn update(&self, strength: T, old: &CohesiveState<T>, opening: &Opening<T>) -> Update<T> {
-        let (d1, ds) = self.pure_onsets(strength);
+        self.update_with(strength, T::ONE, self.strength_limit, old, opening)
+    }
+
+    /// Eqs. (1)-(6) for a point whose penalties are `scale` times the
+    /// law's, `(c K1, c K2)`, with the law's strengths and toughnesses: a
+    /// size-scaled penalty such as `K1 = alpha E / h` of
+    /// docs/theory.md#size-scaled-penalty. Onset openings shrink by `c`
+    /// (Eq. 4), the final opening of Eq. (5) is unchanged (its `K/G` and
+    /// its `delta_m^0` scale inversely), so the facet dissipates the same
+    /// toughness; [`Self::update`] is this with `c = 1`, bit for bit.
+    ///
+    /// The point is admitted if `c` lies in [`MIN_MODE_RATIO`,
+    /// 1/`MIN_MODE_RATIO`] and its strength in `[MIN_STRENGTH_FRACTION c,
+    /// sqrt(c)] x` [`Self::strength_limit`] (a softer penalty snaps back
+    /// at a lower strength: `2 G1c c K1 > s^2`); otherwise the state is
+    /// kept, the traction is zero and the status is
+    /// [`PointStatus::InvalidStrength`].
+    ///
+    /// [`MIN_MODE_RATIO`]: crate::MIN_MODE_RATIO
+    /// [`MIN_STRENGTH_FRACTION`]: crate::MIN_STRENGTH_FRACTION
+    #[inline]
+    pub fn update_scaled(
+        &self,
+        strength: T,
+        scale: T,
+        old: &CohesiveState<T>,
+        opening: &Opening<T>,
+    ) -> Update<T> {
+        let lo = T::from_f64(crate::MIN_MODE_RATIO);
+        if !(scale >= lo && scale <= T::ONE / lo)
+            && let Some(rejected) = Update::rejected(old, opening, false)
+        {
+            return rejected;
+        }
+        self.update_with(strength, scale, self.strength_limit * scale.sqrt(), old, opening)
+    }
+
+    /// The update of [`Self::update_scaled`] with the strength limit of
+    /// the scale, `limit`, given (the law's own for `scale = 1`).
+    #[inline(always)]
+    fn update_with(
+        &self,
+        strength: T,
+        scale: T,
+        limit: T,
+        old: &CohesiveState<T>,
+        opening: &Opening<T>,
+    ) -> Update<T> {
+        // Eq. (4) at the scaled penalties: delta^0 = s / (c K).
+        let (d1, ds) = self.pure_onsets(strength / scale);
+        let min_strength = self.min_strength * scale;
         let onset_min = d1.min(ds);
         // Fast path: an undamaged point of admissible strength below the
         // smallest possible onset (Eq. 3 lies between delta_1^0 and
@@ -50,11 +101,11 @@ impl<T: Real> CohesiveLaw<T> {
             && opening.normal.is_finite()
             && old.damage <= T::ZERO
             && old.max_opening < onset_min
-            && strength <= self.strength_limit
-            && strength >= self.min_strength
+            && strength <= limit
+            && strength >= min_strength
         {
             return Update {
-                traction: self.traction_at(T::ZERO, opening),
+                traction: self.traction_at(T::ZERO, scale, opening),
                 state: CohesiveState {
                     max_opening: old.max_opening.max(de2.sqrt()),
                     ..*old
@@ -62,7 +113,8 @@ impl<T: Real> CohesiveLaw<T> {
                 status: PointStatus::Ok,
             };
         }
-        if let Some(rejected) = Update::rejected(old, opening, self.admits(strength)) {
+        let admitted = strength >= min_strength && strength <= limit;
+        if let Some(rejected) = Update::rejected(old, opening, admitted) {
             return rejected;
         }
         let (n, m, de) = Self::direction(opening);
@@ -73,7 +125,7 @@ impl<T: Real> CohesiveLaw<T> {
         };
         if de > T::ZERO {
             let dm0 = Self::onset_dir(d1, ds, n, m);
-            let dc = self.final_dir(dm0, n, m);
+            let dc = self.final_dir(dm0 * scale, n, m);
             let trial = self.damage_at(dmax, dm0, dc);
             if trial > old.damage {
                 // Split the damage growth in two. (a) A change of mode mix
@@ -84,7 +136,8 @@ impl<T: Real> CohesiveLaw<T> {
                 // radial envelope, scaled to the current opening, so that
                 // proportional loading dissipates exactly the Eq. (5)
                 // toughness whatever the step size.
-                let k_eff = n * n * self.params.normal_stiffness + m * m * self.params.shear_stiffness;
+                let k_eff =
+                    (n * n * self.params.normal_stiffness + m * m * self.params.shear_stiffness) * scale;
                 let mid = self
                     .damage_at(old.max_opening, dm0, dc)
                     .max(old.damage)
@@ -99,7 +152,7 @@ impl<T: Real> CohesiveLaw<T> {
             }
         }
         Update {
-            traction: self.traction_at(state.damage, opening),
+            traction: self.traction_at(state.damage, scale, opening),
             state,
             status: PointStatus::Ok,
         }

@@ -14,7 +14,7 @@
 
 use hfdem_kernel::{
     BlockInput, BlockOutput, CohesiveLaw, CohesiveState, ExtrinsicLaw, Opening, PointStatus, Real, Traction,
-    integrate_block,
+    integrate_block, integrate_block_scaled,
 };
 
 pub mod penalty;
@@ -127,6 +127,11 @@ pub struct Cohesive<T = f64> {
     /// insertion traction over the penalty `(t_n/K1, t_1/K2, t_2/K3)`
     /// ([`PointLaw::Shifted`]); zero for an element that cannot open yet.
     pub offset: Vec<[T; 3]>,
+    /// Per element, the factor on both penalties (the size-scaled penalty
+    /// `K1 = alpha E / h`, docs/theory.md#size-scaled-penalty); empty:
+    /// every element has the law's penalties. [`Self::limit2`] is at the
+    /// scaled penalty.
+    pub scale: Vec<T>,
     /// Rule.
     pub integration: Rule,
 }
@@ -235,11 +240,14 @@ pub fn forces_by<T: Real, const B: usize>(
     let mut slow = [0usize; B];
     let mut frames = [Frame::default(); B];
     let mut strength = [[T::ZERO; POINTS]; B];
+    let mut scale = [[T::ONE; POINTS]; B];
     let mut opening = [[Opening::default(); POINTS]; B];
     let mut old = [[CohesiveState::default(); POINTS]; B];
     let mut new = [[CohesiveState::default(); POINTS]; B];
     let mut traction = [[Traction::default(); POINTS]; B];
     let (strength, opening) = (strength.as_flattened_mut(), opening.as_flattened_mut());
+    let scale = scale.as_flattened_mut();
+    let scaled = !chunk.scale.is_empty();
     let (old, new, traction) = (
         old.as_flattened_mut(),
         new.as_flattened_mut(),
@@ -261,7 +269,9 @@ pub fn forces_by<T: Real, const B: usize>(
             let d2 = [dot(d[0], d[0]), dot(d[1], d[1]), dot(d[2], d[2])];
             let linear = chunk.elastic[e] && d2[0].max(d2[1]).max(d2[2]) < chunk.limit2[e];
             let w = chunk.weight[e];
+            let c = chunk.scale.get(e).copied().unwrap_or(T::ONE);
             if linear {
+                let penalty = penalty.scaled(c);
                 let normal = if isotropic {
                     [T::ZERO; 3]
                 } else {
@@ -296,6 +306,7 @@ pub fn forces_by<T: Real, const B: usize>(
                     o.shear2 += s2;
                 }
                 strength[q] = chunk.strength[POINTS * e + g];
+                scale[q] = c;
                 old[q] = chunk.state[POINTS * e + g];
             }
             frames[n_slow] = frame;
@@ -315,7 +326,12 @@ pub fn forces_by<T: Real, const B: usize>(
             };
             match law {
                 PointLaw::Intrinsic(law) | PointLaw::Shifted(law) => {
-                    if let Ok(r) = integrate_block(law, input, output) {
+                    let report = if scaled {
+                        integrate_block_scaled(law, &scale[..q], input, output)
+                    } else {
+                        integrate_block(law, input, output)
+                    };
+                    if let Ok(r) = report {
                         counts.rejected += r.non_finite + r.invalid_strength;
                     }
                 }
@@ -359,8 +375,9 @@ pub fn forces_by<T: Real, const B: usize>(
                     if energy {
                         let o = &opening[POINTS * k + g];
                         let stored = match law {
+                            // Linear in the penalties: times the scale.
                             PointLaw::Intrinsic(law) | PointLaw::Shifted(law) => {
-                                law.recoverable_energy(st.damage, o)
+                                scale[POINTS * k + g] * law.recoverable_energy(st.damage, o)
                             }
                             PointLaw::Extrinsic(law) => {
                                 law.recoverable_energy(chunk.strength[POINTS * e + g], &st, o)
@@ -452,6 +469,8 @@ pub struct CohesiveChunk<'a, T = f64> {
     /// Opening offsets of shifted extrinsic elements (see
     /// [`Cohesive::offset`]; else empty).
     pub offset: &'a [[T; 3]],
+    /// Penalty scales (see [`Cohesive::scale`]; empty: the law's).
+    pub scale: &'a [T],
     /// Rule.
     pub integration: Rule,
 }
@@ -473,6 +492,7 @@ mod tests {
             source: vec![0],
             initial: Vec::new(),
             offset: Vec::new(),
+            scale: Vec::new(),
             integration,
         }
     }
@@ -499,6 +519,7 @@ mod tests {
             limit2: &c.limit2,
             initial: &[],
             offset: &[],
+            scale: &[],
             integration: c.integration,
         };
         let (e, _) = forces(

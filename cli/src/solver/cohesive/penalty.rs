@@ -37,6 +37,14 @@ impl<T: Real> Penalty<T> {
         }
     }
 
+    /// Both stiffnesses times `c` (an element's size-scaled penalty).
+    pub fn scaled(&self, c: T) -> Self {
+        Penalty {
+            normal: c * self.normal,
+            shear: c * self.shear,
+        }
+    }
+
     /// K1 = K2: the traction is [`isotropic`], the frame not needed.
     pub fn is_isotropic(&self) -> bool {
         self.normal == self.shear

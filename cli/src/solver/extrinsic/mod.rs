@@ -334,6 +334,7 @@ impl Extrinsic {
                 law: self.intrinsic,
                 strength: &self.strength,
                 integration: self.integration,
+                scale: &[],
             },
         )?;
         let (omega2, _) = model.omega2_power(5000, 1e-7);

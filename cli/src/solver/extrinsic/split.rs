@@ -35,6 +35,7 @@ impl Extrinsic {
                 law: self.intrinsic,
                 strength: &strength,
                 integration: self.integration,
+                scale: &[],
             },
         )?;
         model.extrinsic = Some(self.law);

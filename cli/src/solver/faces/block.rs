@@ -270,6 +270,7 @@ fn slow_element<'a, T: Real>(
         limit2: &c.limit2[e..e + 1],
         initial: &[],
         offset: &[],
+        scale: c.scale.get(e..e + 1).unwrap_or(&[]),
         integration: Rule::Nodal,
     };
     let (en, counts) = cohesive::forces_by::<T, 1>(

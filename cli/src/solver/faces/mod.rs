@@ -217,7 +217,8 @@ impl<T: Real> Faces<T> {
                     blk.partner_at[f][j][l] = 3 * nodes[3 * (1 - s) + pair];
                     link.pick[f][j] = (3 * s + pair) as u8;
                 }
-                blk.stiffness[f].0[l] = w * k;
+                let c = cohesive.scale.get(e).copied().unwrap_or(T::ONE);
+                blk.stiffness[f].0[l] = w * (c * k);
                 blk.limit2[f].0[l] = if elastic { cohesive.limit2[e] } else { -T::ONE };
             }
         }

@@ -47,6 +47,8 @@ pub struct CohesiveData<'a, T> {
     pub strength: &'a [T],
     /// Fast-path limits.
     pub limit2: &'a [T],
+    /// Penalty scales (empty: the law's).
+    pub scale: &'a [T],
 }
 
 /// Result of a part's first pass.
