@@ -48,7 +48,7 @@ pub use self::execution::{Execute, Execution, execute};
 pub use self::groups::{GroupStats, group_stats};
 pub use self::merge::merge;
 pub use self::plan::{Plan, read_plan};
-pub use self::record::{InsertionMeasures, Measures, Record};
+pub use self::record::{CrackMeasures, InsertionMeasures, Measures, Record};
 pub use self::report::{group_table, report_header, signed_percent};
 pub use self::shard::Shard;
 pub use self::spec::{Ensemble, RunSpec, tag};

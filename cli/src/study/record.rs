@@ -50,6 +50,27 @@ pub struct Measures {
     /// intrinsic runs and in those written before it was kept).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub insertion: Option<InsertionMeasures>,
+    /// Where the failed facets are (absent in records written before it
+    /// was kept).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub crack: Option<CrackMeasures>,
+}
+
+/// What a study keeps of a run's crack statistics ([`crate::run::Crack`]).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct CrackMeasures {
+    /// Area-weighted mean z of the failed facets' centroids (mm).
+    pub mean_z: f64,
+    /// Area-weighted standard deviation of those z (mm): 0 for a flat crack.
+    pub std_z: f64,
+    /// Sum over failed facets of area x |n_z|, over the cross-section Lx Ly
+    /// (about 1 for one flat crack through the section).
+    pub projected_area_ratio: f64,
+    /// Area-weighted mean |n_z| of the failed facets.
+    pub mean_abs_nz: f64,
+    /// The projected crack area, sum over failed facets of area x |n_z| (mm^2):
+    /// `projected_area_ratio` times the mesh's Lx Ly.
+    pub projected_area: f64,
 }
 
 /// What a study keeps of an extrinsic run's insertion report.
@@ -103,7 +124,23 @@ impl Measures {
                 nodes_at_start: i.nodes_at_start,
                 nodes: s.nodes,
             }),
+            crack: Some(CrackMeasures {
+                mean_z: s.crack.mean_z,
+                std_z: s.crack.std_z,
+                projected_area_ratio: s.crack.projected_area_ratio,
+                mean_abs_nz: s.crack.mean_abs_nz,
+                projected_area: s.crack.projected_area_ratio * s.size[0] * s.size[1],
+            }),
         }
+    }
+
+    /// Dissipated energy per projected crack area (N/mm): `dissipated`
+    /// over [`CrackMeasures::projected_area`]; `None` without crack
+    /// measures or without a failed facet. One flat crack through the
+    /// section that dissipates only in its own facets gives G1c.
+    pub fn dissipated_per_crack_area(&self) -> Option<f64> {
+        let c = self.crack?;
+        (c.projected_area > 0.0).then(|| self.dissipated / c.projected_area)
     }
 
     /// Wall time of the run: setup and loop (s).
@@ -195,8 +232,33 @@ mod tests {
         assert_eq!(now["strength"], 421.5);
         let old: serde_json::Value = serde_json::from_str(OLD_RESULT).unwrap();
         let keys = |v: &serde_json::Value| v.as_object().unwrap().keys().cloned().collect::<Vec<_>>();
-        assert_eq!(keys(&now), keys(&old["measures"]));
-        assert_eq!(m.insertion, None);
+        // Every old key is still written; the crack measures are the only new one.
+        let (now_keys, old_keys) = (keys(&now), keys(&old["measures"]));
+        let new: Vec<&String> = now_keys.iter().filter(|k| !old_keys.contains(k)).collect();
+        assert_eq!(new, ["crack"]);
+        assert!(old_keys.iter().all(|k| now_keys.contains(k)));
+        assert_eq!((m.insertion, m.crack), (None, None));
+    }
+
+    #[test]
+    fn crack_measures_and_energy_per_area_works() {
+        let mut s = summary_example();
+        s.size = [1.5, 0.5, 2.5];
+        s.energy.dissipated = 0.06;
+        s.crack = crate::run::Crack {
+            mean_z: 1.2,
+            std_z: 0.1,
+            projected_area_ratio: 1.2,
+            mean_abs_nz: 0.8,
+        };
+        let m = Measures::of(&s);
+        let c = m.crack.unwrap();
+        assert!((c.projected_area - 0.9).abs() < 1e-12, "{c:?}");
+        assert!((m.dissipated_per_crack_area().unwrap() - 0.06 / 0.9).abs() < 1e-12);
+        let back: Measures = serde_json::from_str(&serde_json::to_string(&m).unwrap()).unwrap();
+        assert_eq!(back, m);
+        // No failed facet: no crack area, no energy per area.
+        assert_eq!(Measures::of(&summary_example()).dissipated_per_crack_area(), None);
     }
 
     #[test]
