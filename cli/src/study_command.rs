@@ -1,6 +1,7 @@
 //! `hfdem study`: the paper's ensembles (`mesh`, `weibull`), the speed
 //! against error sweep (`pareto`), intrinsic against extrinsic cohesive
-//! elements (`insertion`) and `merge` of sharded study folders.
+//! elements (`insertion`), strength models and laws against mesh size
+//! (`convergence`) and `merge` of sharded study folders.
 //! The defaults are the paper's (v0 = 1 mm/s, 3 realizations, Cases 1-4,
 //! m0 = 9..13); every one is an option, so that a quick look can use a
 //! high v0, fewer realizations and Case 1.
@@ -9,6 +10,7 @@ use std::path::PathBuf;
 
 use crate::Error;
 use crate::scene::Scene;
+use crate::study::convergence::{ConvergenceStudy, Law, Model, Pair, STUDY_VELOCITY};
 use crate::study::insertion::InsertionStudy;
 use crate::study::mesh::MeshStudy;
 use crate::study::pareto::ParetoStudy;
@@ -35,6 +37,12 @@ pub enum StudyKind {
     /// Intrinsic against extrinsic cohesive elements (same facet strengths) and the conforming run, on Table 2 meshes.
     #[command(mut_arg("realizations", |a| a.default_value("1")))]
     Insertion(InsertionArgs),
+    /// Strength models x cohesive laws against mesh size (Table 2 cases and finer), with the rate check; 5 realizations and v0 = 100 mm/s unless told.
+    #[command(
+        mut_arg("realizations", |a| a.default_value("5")),
+        mut_arg("v0", |a| a.help("Top velocity v0 (mm/s); default: 100 on the built-in scene, the scene's own with --scene"))
+    )]
+    Convergence(ConvergenceArgs),
     /// Merge the `runs/` of sharded study folders and write the outputs.
     Merge(MergeArgs),
 }
@@ -179,6 +187,40 @@ pub struct InsertionArgs {
     pub cases: Vec<u8>,
 }
 
+/// Options of `hfdem study convergence` (5 realizations on the cases
+/// unless `--realizations`; v0 = 100 mm/s unless `--v0` or `--scene`).
+#[derive(Debug, Clone, clap::Args)]
+pub struct ConvergenceArgs {
+    /// Common options (`--v0`: the study's v0, default 100 mm/s on the
+    /// built-in scene and the scene's own with `--scene`).
+    #[command(flatten)]
+    pub common: CommonArgs,
+    /// Table 2 cases, every series on each (`--cases` alone: none).
+    #[arg(long, num_args = 0.., value_delimiter = ',', default_values_t = [1u8, 2, 3, 4])]
+    pub cases: Vec<u8>,
+    /// Mesh sizes past the cases (mm, the box mesher's h), the paper's series and `--best` only (`--h` alone: none).
+    #[arg(long = "h", num_args = 0.., value_delimiter = ',', default_values_t = [0.05, 0.035])]
+    pub fine_h: Vec<f64>,
+    /// Realizations (seeds from `--first-seed`) on the fine meshes.
+    #[arg(long, default_value_t = 2)]
+    pub fine_realizations: usize,
+    /// Strength models on the cases: paper (Eq. 8, the scene's m_a), weakest-link (m_a = +m0), flaws.
+    #[arg(long, value_delimiter = ',', default_values_t = Model::ALL)]
+    pub models: Vec<Model>,
+    /// Cohesive laws on the cases: intrinsic, scaled (K1 = alpha E / h_facet), extrinsic (shifted law).
+    #[arg(long, value_delimiter = ',', default_values_t = Law::ALL)]
+    pub laws: Vec<Law>,
+    /// The series run with paper-intrinsic on the fine meshes and in the rate check.
+    #[arg(long, default_value = "flaws-extrinsic")]
+    pub best: Pair,
+    /// Table 2 cases of the rate check, first seed (`--rate-cases` alone: no check).
+    #[arg(long, num_args = 0.., value_delimiter = ',', default_values_t = [2u8, 3, 4])]
+    pub rate_cases: Vec<u8>,
+    /// The rate check's v0 (mm/s; the paper's).
+    #[arg(long, default_value_t = 1.0)]
+    pub rate_velocity: f64,
+}
+
 /// Options of `hfdem study merge`.
 #[derive(Debug, Clone, clap::Args)]
 pub struct MergeArgs {
@@ -282,6 +324,27 @@ pub fn plan(kind: &StudyKind) -> Result<Option<(Plan, PathBuf, Execute)>, Error>
             a.common.out("study-insertion"),
             a.common.how()?,
         ),
+        StudyKind::Convergence(a) => {
+            let mut ensemble = a.common.ensemble()?;
+            if a.common.v0.is_none() && a.common.scene.is_none() {
+                ensemble.base.loading.velocity = STUDY_VELOCITY;
+            }
+            (
+                Plan::Convergence(ConvergenceStudy {
+                    ensemble,
+                    cases: a.cases.clone(),
+                    fine_h: a.fine_h.clone(),
+                    fine_realizations: a.fine_realizations,
+                    models: a.models.clone(),
+                    laws: a.laws.clone(),
+                    best: a.best,
+                    rate_cases: a.rate_cases.clone(),
+                    rate_velocity: a.rate_velocity,
+                }),
+                a.common.out("studies/convergence"),
+                a.common.how()?,
+            )
+        }
         StudyKind::Merge(_) => return Ok(None),
     }))
 }
@@ -312,4 +375,65 @@ pub fn run(args: &StudyArgs) -> Result<(), Error> {
         println!("{}", summary_line(plan.kind(), &dir, &ex));
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use clap::Parser;
+
+    use super::*;
+
+    #[derive(Debug, Parser)]
+    struct Cli {
+        #[command(subcommand)]
+        study: StudyKind,
+    }
+
+    fn convergence(args: &[&str]) -> ConvergenceStudy {
+        let cli = Cli::try_parse_from(std::iter::once("study").chain(args.iter().copied())).unwrap();
+        match plan(&cli.study).unwrap() {
+            Some((Plan::Convergence(s), dir, _)) => {
+                assert_eq!(dir, PathBuf::from("studies/convergence"));
+                s
+            }
+            other => panic!("{other:?}"),
+        }
+    }
+
+    #[test]
+    fn convergence_defaults_and_command_round_trip_works() {
+        let s = convergence(&["convergence"]);
+        assert_eq!(s.ensemble.base.loading.velocity, STUDY_VELOCITY);
+        assert_eq!((s.ensemble.realizations, s.fine_realizations), (5, 2));
+        assert_eq!(
+            (s.cases.as_slice(), s.fine_h.as_slice()),
+            (&[1, 2, 3, 4][..], &[0.05, 0.035][..])
+        );
+        assert_eq!(
+            (s.models.len(), s.laws.len(), s.best.name()),
+            (3, 3, "flaws-extrinsic".into())
+        );
+        assert_eq!((s.rate_cases.as_slice(), s.rate_velocity), (&[2, 3, 4][..], 1.0));
+        // The report's command plans the same study, empty lists included.
+        let other = convergence(&[
+            "convergence",
+            "--v0",
+            "50",
+            "--cases",
+            "--h",
+            "0.2",
+            "--rate-cases",
+            "--models",
+            "flaws",
+            "--best",
+            "weakest-link-scaled",
+        ]);
+        assert_eq!((other.cases.len(), other.rate_cases.len()), (0, 0));
+        assert_eq!(other.ensemble.base.loading.velocity, 50.0);
+        for study in [s, other] {
+            let command = study.command();
+            let words: Vec<&str> = command.split_whitespace().skip(2).collect();
+            assert_eq!(convergence(&words), study, "{command}");
+        }
+    }
 }

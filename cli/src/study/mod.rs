@@ -1,7 +1,8 @@
 //! Studies: ensembles of direct tension runs that reproduce the paper's
 //! figures (Section 3.1 mesh study, Section 3.2 Weibull study), the
-//! speed-against-error sweep the paper could not show and the comparison
-//! of intrinsic with extrinsic cohesive elements.
+//! speed-against-error sweep the paper could not show, the comparison
+//! of intrinsic with extrinsic cohesive elements and the convergence of
+//! strength models and cohesive laws with mesh size.
 //!
 //! A study is a [`Plan`] (what to run, with the base scene) turned into a
 //! list of [`RunSpec`]s, one per realization and setting. The engine
@@ -14,7 +15,8 @@
 //!   `runs/` folders of the shards and writes the study's outputs.
 //!
 //! Each kind of study turns the [`Record`]s into CSV + JSON data, PNG + SVG
-//! figures and a `report.md` ([`mesh`], [`weibull`], [`pareto`], [`insertion`]).
+//! figures and a `report.md` ([`mesh`], [`weibull`], [`pareto`], [`insertion`],
+//! [`convergence`]).
 //!
 //! The shared machinery, one file per concept: what a study runs
 //! (`spec.rs`: [`Ensemble`], [`RunSpec`], run ids), the study kinds
@@ -25,6 +27,7 @@
 //! `statistics.rs`; per group: `groups.rs`), the data every study writes
 //! (`data.rs`) and the pieces of its report (`report.rs`).
 
+pub mod convergence;
 pub mod figures;
 pub mod insertion;
 pub mod mesh;

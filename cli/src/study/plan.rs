@@ -9,7 +9,7 @@ use super::data::write_data;
 use super::groups::group_stats;
 use super::record::Record;
 use super::spec::RunSpec;
-use super::{insertion, mesh, pareto, weibull};
+use super::{convergence, insertion, mesh, pareto, weibull};
 use crate::Error;
 
 /// The study folder's plan file.
@@ -28,6 +28,8 @@ pub enum Plan {
     Pareto(pareto::ParetoStudy),
     /// Intrinsic against extrinsic cohesive elements, with the conforming run, on Table 2 meshes.
     Insertion(insertion::InsertionStudy),
+    /// Strength models x cohesive laws against mesh size, with the rate check (issue 16).
+    Convergence(convergence::ConvergenceStudy),
 }
 
 impl Plan {
@@ -38,6 +40,7 @@ impl Plan {
             Plan::Weibull(s) => s.specs(dir),
             Plan::Pareto(s) => s.specs(dir),
             Plan::Insertion(s) => s.specs(dir),
+            Plan::Convergence(s) => s.specs(dir),
         }?;
         for s in &specs {
             s.scene.validate()?;
@@ -60,12 +63,13 @@ impl Plan {
             Plan::Weibull(s) => s.write_outputs(dir, specs, records, &stats),
             Plan::Pareto(s) => s.write_outputs(dir, specs, records, &stats),
             Plan::Insertion(s) => s.write_outputs(dir, specs, records, &stats),
+            Plan::Convergence(s) => s.write_outputs(dir, specs, records),
         }
     }
 
     /// True if a study folder planned as `old` can be resumed with this
     /// plan: every run both plans share has the same name and scene. For
-    /// mesh, Weibull and insertion studies the plans must be equal; a Pareto study
+    /// mesh, Weibull, insertion and convergence studies the plans must be equal; a Pareto study
     /// may add settings and seeds (its run names encode every knob except
     /// the base scene, the first seed, the reference and the ramp
     /// fraction, which must stay).
@@ -83,6 +87,7 @@ impl Plan {
             Plan::Weibull(_) => "weibull",
             Plan::Pareto(_) => "pareto",
             Plan::Insertion(_) => "insertion",
+            Plan::Convergence(_) => "convergence",
         }
     }
 }
