@@ -414,6 +414,8 @@ mod tests {
             (3, 3, "flaws-extrinsic".into())
         );
         assert_eq!((s.rate_cases.as_slice(), s.rate_velocity), (&[2, 3, 4][..], 1.0));
+        // studies/README.md: 4 x 9 x 5 on the cases, 2 x 2 x 2 fine, 3 x 2 slow (their twins are case runs).
+        assert_eq!(s.runs().len(), 180 + 8 + 6);
         // The report's command plans the same study, empty lists included.
         let other = convergence(&[
             "convergence",
