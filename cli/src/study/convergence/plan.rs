@@ -10,7 +10,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::Error;
 use crate::mesh::PAPER_CASES;
-use crate::scene::{FlawScene, InsertedLaw, Insertion, Scene, StrengthModel};
+use crate::scene::{FlawScene, InsertedLaw, Insertion, PenaltyModel, Scene, StrengthModel};
 use crate::study::spec::{Ensemble, RunSpec, tag};
 
 /// The study's top velocity v0 (mm/s) when neither `--v0` nor `--scene`
@@ -264,10 +264,9 @@ fn ascending(cases: &[u8]) -> Vec<u8> {
 }
 
 /// Turns the scaled-penalty law on: K1 = alpha E / h_facet, alpha the
-/// base scene's `cohesive.penalty_alpha`.
-#[allow(unused_variables)] // until the scene option lands (the line below)
+/// base scene's `cohesive.penalty_alpha` (docs/theory.md#size-scaled-penalty).
 fn scaled_penalty(scene: &mut Scene) {
-    // MERGE: scene.cohesive.penalty = PenaltyModel::Scaled;
+    scene.cohesive.penalty = PenaltyModel::Scaled;
 }
 
 impl ConvergenceStudy {
@@ -394,6 +393,8 @@ impl ConvergenceStudy {
             }
             Model::Flaws => s.strength_model = StrengthModel::Flaws,
         }
+        // The table's penalty unless the law is the scaled one.
+        s.cohesive.penalty = PenaltyModel::Table;
         let intrinsic = |s: &mut Scene| {
             s.cohesive.insertion = Insertion::Intrinsic;
             s.cohesive.inserted_law = InsertedLaw::Rigid;
@@ -590,7 +591,19 @@ mod tests {
         let p2 = st2.scene(&run("paper-scaled", Mesh::Case(1), None));
         assert_eq!(p2.strength_model, StrengthModel::Weibull);
         assert_eq!(p2.cohesive.insertion, Insertion::Intrinsic);
-        for s in [&p, &w, &f, &p2] {
+        let k = st.scene(&run("flaws-scaled", Mesh::Case(3), None));
+        assert_eq!(k.cohesive.penalty, PenaltyModel::Scaled);
+        assert_eq!(k.cohesive.insertion, Insertion::Intrinsic);
+        // A scaled base: only the scaled series keeps it.
+        let mut st4 = st.clone();
+        st4.ensemble.base.cohesive.penalty = PenaltyModel::Scaled;
+        for pair in ["paper-intrinsic", "flaws-extrinsic"] {
+            assert_eq!(
+                st4.scene(&run(pair, Mesh::Case(1), None)).cohesive.penalty,
+                PenaltyModel::Table
+            );
+        }
+        for s in [&p, &w, &f, &p2, &k] {
             s.validate().unwrap();
         }
         // The rate run: the paper's v0, the ramp and end time stretched.

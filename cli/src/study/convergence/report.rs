@@ -6,7 +6,7 @@
 use std::fmt::Write as _;
 
 use super::findings::{convergence, cracks, paper_claim, same_seed};
-use super::plan::{ConvergenceStudy, Law, Pair, Planned};
+use super::plan::{ConvergenceStudy, Planned};
 use super::rate::{rate_pairs, rate_section};
 use super::table::{Row, standard_error};
 use crate::scene::Scene;
@@ -76,31 +76,6 @@ impl ConvergenceStudy {
             }
         }
         cmd
-    }
-
-    /// A note if the `scaled` series' scenes are their `intrinsic`
-    /// twins' (this build has no scaled penalty yet), `None` otherwise.
-    fn scaled_note(&self) -> Option<String> {
-        let scaled: Vec<Planned> = self
-            .runs()
-            .into_iter()
-            .filter(|r| r.pair.law == Law::Scaled)
-            .collect();
-        let same = scaled.iter().all(|r| {
-            let twin = Planned {
-                pair: Pair {
-                    law: Law::Intrinsic,
-                    ..r.pair
-                },
-                ..*r
-            };
-            self.scene(r) == self.scene(&twin)
-        });
-        (!scaled.is_empty() && same).then(|| {
-            "**The `scaled` series ran the scenes of their `intrinsic` twins**: this build of hfdem has no size-scaled \
-             penalty yet, so their numbers repeat the intrinsic ones.\n\n"
-                .to_string()
-        })
     }
 
     /// The plan per group: runs planned, with results, failed, and the
@@ -249,9 +224,6 @@ impl ConvergenceStudy {
              (std / sqrt n). The dissipated energy per crack area divides the energy dissipated by the end of the run by \
              the projected crack area, the sum over failed facets of area x |n_z| (`projected_area_ratio` x Lx Ly).\n\n",
         );
-        if let Some(note) = self.scaled_note() {
-            out.push_str(&note);
-        }
         out.push_str("## Plan\n\n");
         out.push_str(&self.plan_table(runs, records));
         out.push_str("\n## Per mesh and series\n\n");
