@@ -8,11 +8,13 @@
 //! The plan (`plan.rs`: models, laws, meshes, the runs in their order),
 //! the table of meshes and series with standard errors (`table.rs`,
 //! `convergence.csv`), the figures against h (`figures.rs`), the rate
-//! check (`rate.rs`), the report (`report.rs`) and its sentences computed
-//! from the table (`findings.rs`).
+//! check (`rate.rs`), the report (`report.rs`), its sentences computed
+//! from the table (`findings.rs`) and the flaw model's runs against the
+//! law it was derived from (`flaw_law.rs`).
 
 mod figures;
 mod findings;
+mod flaw_law;
 mod plan;
 mod rate;
 mod report;

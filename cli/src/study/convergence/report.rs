@@ -6,6 +6,7 @@
 use std::fmt::Write as _;
 
 use super::findings::{convergence, cracks, paper_claim, same_seed};
+use super::flaw_law::flaw_law;
 use super::plan::{ConvergenceStudy, Planned};
 use super::rate::{rate_pairs, rate_section};
 use super::table::{Row, standard_error};
@@ -241,6 +242,8 @@ impl ConvergenceStudy {
         }
         out.push_str("\n## The flaw model's same-seed realization across meshes\n\n");
         out.push_str(&same_seed(self, runs, records));
+        out.push_str("\n## The flaw model against the law it was derived from\n\n");
+        out.push_str(&flaw_law(self, runs, records));
         out.push_str("\n## Rate check\n\n");
         if self.rate_cases.is_empty() {
             out.push_str("Not run (no `--rate-cases`).\n");
