@@ -173,8 +173,30 @@ fn weibull_study_files_and_figure5_works() {
             "fig6a_stress_strain.png",
             "fig6b_strength.png",
             "fig6b_modulus.svg",
+            "fig6b_modulus_definitions.png",
+            "modulus_definitions.csv",
         ],
     );
+    // The modulus by other definitions: one row per run, the 10-50 % refit
+    // equal to the run's own modulus, the damage counted from its CSV.
+    let defs = std::fs::read_to_string(dir.join("modulus_definitions.csv")).unwrap();
+    let rows: Vec<Vec<&str>> = defs.lines().skip(1).map(|l| l.split(',').collect()).collect();
+    assert_eq!(rows.len(), 2, "{defs}");
+    for f in &rows {
+        let (refit, own): (f64, f64) = (f[3].parse().unwrap(), f[8].parse().unwrap());
+        assert!((refit - own).abs() < 1e-6 * own, "{defs}");
+        assert!(f[10..].iter().all(|x| x.parse::<usize>().is_ok()), "{defs}");
+    }
+    let report = std::fs::read_to_string(dir.join("report.md")).unwrap();
+    assert!(
+        report.contains("## Does the elastic modulus rise with m0?"),
+        "{report}"
+    );
+    assert!(
+        report.contains("counted from `runs/<id>/stress_strain.csv`"),
+        "{report}"
+    );
+    assert!(report.contains("### What our model predicts"), "{report}");
     let fractions = std::fs::read_to_string(dir.join("fig5_fractions.csv")).unwrap();
     for line in fractions.lines().skip(1) {
         let f: Vec<&str> = line.split(',').collect();

@@ -2,7 +2,8 @@
 //! realizations on one mesh -> Figure 5 (Monte Carlo facet strengths
 //! against the Eq. (8) density at the Case 2 facet area, with the fraction
 //! below 350 MPa), Figure 6a (stress-strain curves), Figure 6b (strength
-//! and elastic modulus against m0).
+//! and elastic modulus against m0), and the paper's "modulus rises with
+//! m0" tested with other definitions of the modulus ([`modulus`]).
 
 use std::fmt::Write as _;
 use std::path::Path;
@@ -18,6 +19,10 @@ use super::spec::{Ensemble, RunSpec, tag};
 use super::statistics::{Change, Moments};
 use crate::Error;
 use crate::strength_stats::{StrengthSample, histogram_csv, statistics};
+
+mod modulus;
+
+pub use self::modulus::PAPER_MODULUS_CLAIM;
 
 /// Figure 5: the paper's fractions of facets below 350 MPa for m0 = 9..13
 /// (A = 0.01268 mm^2, m_a = -11).
@@ -254,7 +259,13 @@ impl WeibullStudy {
                 &s,
             )?;
         }
-        let report = self.report(specs, records, stats, &table5);
+        // The modulus by other definitions.
+        let moduli = modulus::analyse(dir, specs, records);
+        crate::output::write_text(dir, "modulus_definitions.csv", &modulus::csv(&moduli))?;
+        modulus::figure(dir, &self.moduli, &moduli)?;
+        let fractions: Vec<(f64, f64)> = table5.iter().map(|t| (t.0, t.1)).collect();
+        let section = modulus::section(&self.moduli, &moduli, &fractions);
+        let report = self.report(specs, records, stats, &table5, &section);
         crate::output::write_text(dir, "report.md", &report)?;
         Ok(())
     }
@@ -265,6 +276,7 @@ impl WeibullStudy {
         records: &[Option<Record>],
         stats: &[GroupStats],
         table5: &[(f64, f64, f64, Option<f64>)],
+        modulus_section: &str,
     ) -> String {
         let b = &self.ensemble.base;
         let mut out = report_header("Weibull study (Section 3.2, Figures 5 and 6)", specs, records);
@@ -331,7 +343,9 @@ impl WeibullStudy {
             },
         ));
         out.push('\n');
-        out.push_str("## Files\n\n- `fig5_strength_histograms.png/svg` (all m0), `fig5_m0-<m0>.png/svg` (one each), `fig5_fractions.csv`, `fig5_histogram_m0-<m0>.csv`.\n- `fig6a_stress_strain.png/svg`, `fig6b_strength.png/svg`, `fig6b_modulus.png/svg`.\n- `runs.csv`, `groups.csv`, `results.json`; `runs/<id>/` with each run's outputs and VTU failure pattern (Figure 7).\n");
+        out.push_str(modulus_section);
+        out.push('\n');
+        out.push_str("## Files\n\n- `fig5_strength_histograms.png/svg` (all m0), `fig5_m0-<m0>.png/svg` (one each), `fig5_fractions.csv`, `fig5_histogram_m0-<m0>.csv`.\n- `fig6a_stress_strain.png/svg`, `fig6b_strength.png/svg`, `fig6b_modulus.png/svg`, `fig6b_modulus_definitions.png/svg`; `modulus_definitions.csv` (per run: the modulus by each definition, the stored one, the damaged facets at 50 %, 90 % of the peak and at it).\n- `runs.csv`, `groups.csv`, `results.json`; `runs/<id>/` with each run's outputs and VTU failure pattern (Figure 7).\n");
         out
     }
 }
