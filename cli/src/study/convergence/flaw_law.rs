@@ -39,6 +39,16 @@ fn mean(xs: &[f64]) -> f64 {
     xs.iter().sum::<f64>() / xs.len() as f64
 }
 
+/// The squared standard error of the mean of `xs` (infinite below two).
+fn se2(xs: &[f64]) -> f64 {
+    let n = xs.len() as f64;
+    if xs.len() < 2 {
+        return f64::INFINITY;
+    }
+    let m = mean(xs);
+    xs.iter().map(|x| (x - m) * (x - m)).sum::<f64>() / (n - 1.0) / n
+}
+
 /// The section's text: the law's mean, a table per mesh and series of the
 /// measured mean strength against the weakest flaw of the same seeds and
 /// sigma_i, and per series what refinement did to the ratio.
@@ -137,9 +147,24 @@ pub(super) fn flaw_law(study: &ConvergenceStudy, runs: &[Planned], records: &[Op
             } else {
                 "away from"
             };
+            // The same seeds give the same prediction: the change is the
+            // measured means', judged against twice its standard error.
+            let change = mean(&last.measured) - mean(&first.measured);
+            let bar = 2.0 * (se2(&first.measured) + se2(&last.measured)).sqrt();
+            let resolved = if !bar.is_finite() {
+                "too few runs to judge".to_string()
+            } else if change.abs() > bar {
+                format!(
+                    "the measured mean moved {change:+.1} MPa, beyond twice its standard error ({bar:.1} MPa)"
+                )
+            } else {
+                format!(
+                    "the measured mean moved {change:+.1} MPa, within twice its standard error ({bar:.1} MPa): not resolved"
+                )
+            };
             let _ = write!(
                 out,
-                "; from {} the ratio went {:.3} -> {:.3}, {toward} the flaw law",
+                "; from {} the ratio went {:.3} -> {:.3}, {toward} the flaw law ({resolved})",
                 first.mesh,
                 ratio(first),
                 ratio(last)
