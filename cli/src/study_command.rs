@@ -74,6 +74,10 @@ pub struct CommonArgs {
     /// Run only shard i of n (1-based), e.g. `--shard 2/4`; merge with `hfdem study merge`.
     #[arg(long, default_value = "1/1")]
     pub shard: String,
+    /// Run only these runs (ids as in `runs/`, e.g. `paper-intrinsic-case4-s1-v1`),
+    /// in the plan's order; the others stay pending.
+    #[arg(long, num_args = 1..)]
+    pub only: Vec<String>,
     /// Parallel runs (0: all cores); each run is single-threaded.
     #[arg(long, default_value_t = 0)]
     pub jobs: usize,
@@ -259,6 +263,7 @@ impl CommonArgs {
     fn how(&self) -> Result<Execute, Error> {
         Ok(Execute {
             shard: Shard::parse(&self.shard)?,
+            only: self.only.clone(),
             jobs: self.jobs,
             quiet: self.quiet,
         })
@@ -351,11 +356,12 @@ pub fn plan(kind: &StudyKind) -> Result<Option<(Plan, PathBuf, Execute)>, Error>
 
 fn summary_line(kind: &str, dir: &std::path::Path, ex: &Execution) -> String {
     format!(
-        "study {kind}: {} runs planned, {} executed now, {} already done, {} left to other shards, {} failed, {} missing; report in {}",
+        "study {kind}: {} runs planned, {} executed now, {} already done, {} left to other shards, {} left out by --only, {} failed, {} missing; report in {}",
         ex.planned,
         ex.executed,
         ex.skipped,
         ex.other_shards,
+        ex.left_out,
         ex.failed,
         ex.missing,
         dir.join("report.md").display()

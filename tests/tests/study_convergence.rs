@@ -34,6 +34,7 @@ fn quiet(shard: &str) -> Execute {
         shard: Shard::parse(shard).unwrap(),
         jobs: 2,
         quiet: true,
+        ..Execute::default()
     }
 }
 
@@ -202,4 +203,29 @@ fn convergence_study_shards_merge_and_numbers_works() {
     for d in [a, b, merged] {
         let _ = std::fs::remove_dir_all(d);
     }
+}
+
+#[test]
+fn only_runs_the_named_runs_and_refuses_unknown_ids() {
+    let plan = plan();
+    let dir = temp("only");
+    let only = |ids: &[&str]| Execute {
+        only: ids.iter().map(|s| s.to_string()).collect(),
+        ..quiet("1/1")
+    };
+    // The last run of the plan first: `--only` picks runs, not a prefix.
+    let (records, ex) = execute(&plan, &dir, only(&["flaws-extrinsic-case1-s1-v600"])).unwrap();
+    assert_eq!((ex.planned, ex.executed, ex.left_out, ex.missing), (8, 1, 7, 7));
+    let done: Vec<&str> = records.iter().flatten().map(|r| r.id.as_str()).collect();
+    assert_eq!(done, ["flaws-extrinsic-case1-s1-v600"]);
+    // A named run that exists is skipped, not rerun.
+    let (_, ex) = execute(&plan, &dir, only(&["flaws-extrinsic-case1-s1-v600"])).unwrap();
+    assert_eq!((ex.executed, ex.skipped), (0, 1));
+    let err = execute(&plan, &dir, only(&["paper-intrinsic-case9-s1"]))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        err.contains("--only") && err.contains("paper-intrinsic-case9-s1"),
+        "{err}"
+    );
 }

@@ -36,8 +36,9 @@ fn insertion_study_files_and_resume_works() {
         shard: Shard::default(),
         jobs: 2,
         quiet: true,
+        ..Execute::default()
     };
-    let (records, ex) = execute(&plan, &dir, how).unwrap();
+    let (records, ex) = execute(&plan, &dir, how.clone()).unwrap();
     assert_eq!((ex.planned, ex.executed, ex.failed, ex.missing), (3, 3, 0, 0));
     for f in [
         "plan.json",

@@ -43,6 +43,7 @@ fn quiet(shard: Shard) -> Execute {
         shard,
         jobs: 2,
         quiet: true,
+        ..Execute::default()
     }
 }
 

@@ -28,6 +28,8 @@ pub struct Execution {
     pub skipped: usize,
     /// Runs left to other shards.
     pub other_shards: usize,
+    /// Runs of this shard left out because `--only` did not name them.
+    pub left_out: usize,
     /// Runs (executed now or before) that failed.
     pub failed: usize,
     /// Runs of the plan without a result in the folder.
@@ -35,10 +37,12 @@ pub struct Execution {
 }
 
 /// How to execute a plan.
-#[derive(Debug, Clone, Copy, Default)]
+#[derive(Debug, Clone, Default)]
 pub struct Execute {
     /// This process's shard.
     pub shard: Shard,
+    /// Run ids to run (of this shard); empty: every pending run.
+    pub only: Vec<String>,
     /// Parallel runs (0: all cores).
     pub jobs: usize,
     /// No progress bar.
@@ -116,10 +120,18 @@ pub fn execute(plan: &Plan, dir: &Path, how: Execute) -> Result<(Vec<Option<Reco
         planned: specs.len(),
         ..Execution::default()
     };
+    if let Some(id) = how.only.iter().find(|id| !specs.iter().any(|s| &s.id == *id)) {
+        return Err(Error::InvalidValue {
+            field: "--only".into(),
+            reason: format!("the {} study has no run `{id}` (ids as in runs/)", plan.kind()),
+        });
+    }
     let mut pending = Vec::new();
     for (i, spec) in specs.iter().enumerate() {
         if !how.shard.owns(i) {
             ex.other_shards += 1;
+        } else if !how.only.is_empty() && !how.only.contains(&spec.id) {
+            ex.left_out += 1;
         } else if read_record(dir, &spec.id).is_some() {
             ex.skipped += 1;
         } else {
