@@ -42,7 +42,7 @@ use std::path::{Path, PathBuf};
 use hfdem::fragments;
 use hfdem::insertion::Region;
 use hfdem::insertion::insert;
-use hfdem::run::{Quiet, RunResult, build_model, drive, run, scene_mesh, time_step};
+use hfdem::run::{Quiet, RunResult, build_model, drive, fracture, run, scene_mesh, time_step};
 use hfdem::scene::Scene;
 use hfdem::strength::assign_strengths;
 use hfdem_kernel::{CohesiveLaw, Weibull};
@@ -202,6 +202,9 @@ fn ten_metres_per_second_fragments() {
     let r = run_checked("v0 = 10 m/s (run, no post-peak stop)", &on);
     assert!(r.summary.fragments > 2, "{} fragments", r.summary.fragments);
     assert!((r.summary.fragment_volume_total - r.summary.volume).abs() < 1e-9 * r.summary.volume);
+    assert_eq!(r.fragments.len(), r.summary.fragments);
+    let kinetic: f64 = r.fragments.iter().map(|f| f.kinetic).sum();
+    assert!((kinetic - r.summary.energy.kinetic).abs() < 1e-12 * r.summary.energy.kinetic);
     // The same model driven to 1 % strain by hand.
     let cmesh = insert(&scene_mesh(&scene).unwrap(), &scene.cohesive.region).unwrap();
     let mut model = build_model(&scene, &cmesh).unwrap().model;
@@ -247,6 +250,50 @@ fn ten_metres_per_second_fragments() {
     // More pieces than the two of a single quasi-static crack.
     assert!(count > 2, "only {count} fragments");
     assert!((total - lx * ly * lz).abs() < 1e-12 * total);
+    // The fragment table (`fragments.csv`) of the same state: its pieces
+    // carry the specimen's mass, momentum and kinetic energy.
+    let table = fracture(&model, &cmesh, lx * ly, dt).fragments;
+    assert_eq!(table.len(), count);
+    let rel = |a: f64, b: f64| (a - b).abs() / b.abs().max(f64::MIN_POSITIVE);
+    let mass: f64 = table.iter().map(|f| f.mass).sum();
+    assert!(
+        rel(mass, model.total_mass()) < 1e-12,
+        "mass {mass} of {}",
+        model.total_mass()
+    );
+    let kinetic: f64 = table.iter().map(|f| f.kinetic).sum();
+    assert!(
+        rel(kinetic, energy.kinetic) < 1e-12,
+        "kinetic {kinetic} of {}",
+        energy.kinetic
+    );
+    // Momentum along z (the drive's direction; x and y are near zero and
+    // compared against the z scale).
+    let node_p = |d: usize| -> f64 {
+        (0..model.v.len())
+            .map(|i| model.mass[i] * model.full_step_velocity(i, dt)[d])
+            .sum()
+    };
+    let frag_p = |d: usize| -> f64 { table.iter().map(|f| f.mass * f.velocity[d]).sum() };
+    let scale = node_p(2).abs();
+    assert!(scale > 0.0);
+    for d in 0..3 {
+        assert!(
+            (frag_p(d) - node_p(d)).abs() < 1e-12 * scale,
+            "momentum {d}: {} vs {}",
+            frag_p(d),
+            node_p(d)
+        );
+    }
+    // Every piece's centre of mass lies in the deformed specimen's box.
+    for f in &table {
+        assert!(
+            f.tets > 0 && f.size > 0.0 && f.centroid[2] > -0.1 * lz && f.centroid[2] < 1.1 * lz,
+            "{f:?}"
+        );
+    }
+    let biggest = table.iter().map(|f| f.volume).fold(0.0, f64::max);
+    assert_eq!(biggest, volumes[0]);
 }
 
 #[test]

@@ -3,10 +3,8 @@
 use hfdem_kernel::Real;
 
 use super::damage::fragment_labels;
-use super::observer::{Observer, StepView};
 use super::summary::Crack;
-use crate::Error;
-use crate::fragments;
+use crate::fragments::{self, Fragment};
 use crate::insertion::CohesiveMesh;
 use crate::solver::Model;
 
@@ -17,53 +15,39 @@ pub struct Fracture {
     pub crack: Crack,
     /// Failed facets whose reference normal lies within 30 degrees of z.
     pub failed_within_30deg_of_z: usize,
-    /// Fragments.
-    pub fragments: usize,
+    /// The fragments, in id order (`fragments.csv`).
+    pub fragments: Vec<Fragment>,
+}
+
+impl Fracture {
     /// Fragment volumes (mm^3), largest first.
-    pub volumes: Vec<f64>,
-}
-
-/// Observer that takes the [`Fracture`] statistics of the final state.
-#[derive(Debug, Clone)]
-pub struct FractureStats<'a> {
-    cmesh: &'a CohesiveMesh,
-    area: f64,
-    fracture: Fracture,
-}
-
-impl<'a> FractureStats<'a> {
-    /// Statistics of a specimen of this cross-section (mm^2).
-    pub fn new(cmesh: &'a CohesiveMesh, area: f64) -> Self {
-        FractureStats {
-            cmesh,
-            area,
-            fracture: Fracture::default(),
-        }
-    }
-
-    /// The statistics (all zero before the loop finished).
-    pub fn into_fracture(self) -> Fracture {
-        self.fracture
+    pub fn volumes(&self) -> Vec<f64> {
+        let mut v: Vec<f64> = self.fragments.iter().map(|f| f.volume).collect();
+        v.sort_by(|a, b| b.total_cmp(a));
+        v
     }
 }
 
-impl<T: Real> Observer<T> for FractureStats<'_> {
-    fn observe(&mut self, _: &StepView<'_, T>) -> Result<(), Error> {
-        Ok(())
-    }
-
-    fn finish(&mut self, last: &StepView<'_, T>) -> Result<(), Error> {
-        if let Some(model) = last.model {
-            self.fracture = fracture(model, self.cmesh, self.area);
-        }
-        Ok(())
-    }
-}
-
-/// The statistics of a model's state.
-fn fracture<T: Real>(model: &Model<T>, cmesh: &CohesiveMesh, area: f64) -> Fracture {
+/// The statistics of a model's final state, whose last step was `dt`
+/// (the fragments' velocities are the full-step ones of
+/// [`Model::full_step_velocity`]).
+pub fn fracture<T: Real>(model: &Model<T>, cmesh: &CohesiveMesh, area: f64, dt: f64) -> Fracture {
     let (labels, count) = fragment_labels(model, cmesh);
-    let volumes = fragments::volumes(&labels, count, model.geo.iter().map(|g| g.volume.to_f64()));
+    let volumes: Vec<f64> = model.geo.iter().map(|g| g.volume.to_f64()).collect();
+    let position: Vec<[f64; 3]> = model
+        .x0
+        .iter()
+        .zip(&model.u)
+        .map(|(x, u)| std::array::from_fn(|d| x[d] + u[d]))
+        .collect();
+    let velocity: Vec<[f64; 3]> = (0..model.v.len())
+        .map(|i| model.full_step_velocity(i, dt))
+        .collect();
+    let nodes = fragments::Nodes {
+        mass: &model.mass,
+        position: &position,
+        velocity: &velocity,
+    };
     let cos30 = 30f64.to_radians().cos();
     let failed_z = (0..model.cohesive.len())
         .filter(|e| model.cohesive.failed(*e))
@@ -72,8 +56,7 @@ fn fracture<T: Real>(model: &Model<T>, cmesh: &CohesiveMesh, area: f64) -> Fract
     Fracture {
         crack: crack(model, cmesh, area),
         failed_within_30deg_of_z: failed_z,
-        fragments: count,
-        volumes,
+        fragments: fragments::table(&labels, count, &model.tets, &volumes, nodes),
     }
 }
 

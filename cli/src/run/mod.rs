@@ -26,6 +26,7 @@ mod summary;
 use hfdem_kernel::Real;
 
 pub use self::cracking::Cracking;
+pub use self::fracture::{Fracture, fracture};
 pub use self::loading::{DAMAGE_CHECK, SlowDown};
 pub use self::progress::{Progress, Quiet};
 pub use self::setup::{
@@ -38,7 +39,6 @@ pub use self::summary::{Crack, Summary};
 
 use self::damage::count_damage;
 use self::explicit_loop::explicit_loop;
-use self::fracture::FractureStats;
 use self::loading::Loading;
 use self::observer::Observer;
 use self::progress::Reporter;
@@ -49,6 +49,7 @@ use self::stepper::Stepper;
 use self::stop::StopCriteria;
 use self::summary::write_outputs;
 use crate::Error;
+use crate::fragments::Fragment;
 use crate::insertion::insert;
 use crate::output::{self, Row};
 use crate::scene::{Insertion, Precision, Scene};
@@ -61,6 +62,8 @@ pub struct RunResult {
     pub rows: Vec<Row>,
     /// The summary.
     pub summary: Summary,
+    /// The fragments of the final state (`fragments.csv`).
+    pub fragments: Vec<Fragment>,
 }
 
 /// Runs a scene to the end, writing its outputs to `scene.output.dir`
@@ -123,7 +126,6 @@ fn simulate<T: Real>(
     let mut record = StressStrain::new(area, out.energy_every);
     let mut snapshots =
         (write && out.vtu).then(|| Snapshots::new(&out.dir, &cmesh, area, onset_strain, out.snapshots));
-    let mut fracture = FractureStats::new(&cmesh, area);
     let mut reporter = Reporter(progress);
     let criteria = StopCriteria::new(&scene.loading, &cmesh, area);
     let loading = Loading::new(drive(scene, &model), lz);
@@ -136,13 +138,13 @@ fn simulate<T: Real>(
             observers.push(s);
         }
         observers.push(&mut reporter);
-        observers.push(&mut fracture);
         explicit_loop(&mut model, &mut stepper, &criteria, &mut observers)?
     };
 
     let rows = record.into_rows();
     let snapshots = snapshots.map(Snapshots::into_list).unwrap_or_default();
-    let fracture = fracture.into_fracture();
+    let fracture = fracture(&model, &cmesh, area, stepper.dt());
+    let volumes = fracture.volumes();
     let end = stepper.state();
     let loop_seconds = stepper.seconds();
     let (damaged, failed) = count_damage(&model);
@@ -169,9 +171,9 @@ fn simulate<T: Real>(
         damaged,
         failed,
         failed_within_30deg_of_z: fracture.failed_within_30deg_of_z,
-        fragments: fracture.fragments,
-        fragment_volume_total: fracture.volumes.iter().sum(),
-        fragment_volumes: fracture.volumes.iter().take(20).copied().collect(),
+        fragments: fracture.fragments.len(),
+        fragment_volume_total: volumes.iter().sum(),
+        fragment_volumes: volumes.iter().take(20).copied().collect(),
         volume: model.geo.iter().map(|g| g.volume.to_f64()).sum(),
         facet_strength_range,
         capped_strengths: capped,
@@ -192,6 +194,15 @@ fn simulate<T: Real>(
     };
     if write {
         write_outputs(&out.dir, scene, &rows, &summary, &snapshots)?;
+        output::write_text(
+            &out.dir,
+            "fragments.csv",
+            &crate::fragments::csv(&fracture.fragments),
+        )?;
     }
-    Ok(RunResult { rows, summary })
+    Ok(RunResult {
+        rows,
+        summary,
+        fragments: fracture.fragments,
+    })
 }

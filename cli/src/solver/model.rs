@@ -283,17 +283,8 @@ impl<T: Real> Model<T> {
     /// snaps). Fixed and driven components keep their prescribed values.
     pub fn kinetic(&self, dt: f64) -> f64 {
         let node = |i: usize| {
-            let (v, f, flag) = (self.v[i], self.force[i], self.bc[i]);
-            let mut k = 0.0;
-            for d in 0..3 {
-                let w = if component(flag, d) != Component::Free {
-                    v[d]
-                } else {
-                    v[d] - 0.5 * dt * f[d].to_f64() * self.inv_mass[i]
-                };
-                k += w * w;
-            }
-            0.5 * self.mass[i] * k
+            let w = self.full_step_velocity(i, dt);
+            0.5 * self.mass[i] * (w[0] * w[0] + w[1] * w[1] + w[2] * w[2])
         };
         let n = self.v.len();
         let parts: Vec<f64> = (0..n.div_ceil(CHUNK))
@@ -301,6 +292,20 @@ impl<T: Real> Model<T> {
             .map(|c| (c * CHUNK..((c + 1) * CHUNK).min(n)).map(node).sum())
             .collect();
         parts.iter().sum()
+    }
+
+    /// Velocity of node `i` at the last full step (mm/s): the stored
+    /// half-step velocity less `dt/2 f/m` on free components, the
+    /// prescribed value on fixed and driven ones (see [`Model::kinetic`]).
+    pub fn full_step_velocity(&self, i: usize, dt: f64) -> [f64; 3] {
+        let (v, f, flag) = (self.v[i], self.force[i], self.bc[i]);
+        std::array::from_fn(|d| {
+            if component(flag, d) != Component::Free {
+                v[d]
+            } else {
+                v[d] - 0.5 * dt * f[d].to_f64() * self.inv_mass[i]
+            }
+        })
     }
 
     /// Sum of the internal z-forces over `nodes` (N), in list order.
