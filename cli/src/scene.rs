@@ -29,7 +29,7 @@ use serde::{Deserialize, Serialize};
 
 pub use cohesive::{CohesiveScene, InsertedLaw, Insertion, Integration, PenaltyModel, SofteningScene};
 pub use flaws::{FlawScene, StrengthModel};
-pub use loading::Loading;
+pub use loading::{Ends, InitialVelocity, Loading};
 pub use material::Material;
 pub use mesh::MeshScene;
 pub use output::OutputScene;

@@ -8,7 +8,9 @@ use super::damage::count_damage;
 use super::observer::Needs;
 use super::state::StepState;
 use crate::drive::Drive;
+use crate::scene::{Ends, InitialVelocity};
 use crate::solver::Model;
+use crate::solver::constraints::{Component, component};
 
 /// Steps between looks for the first damage while adaptive loading is fast.
 pub const DAMAGE_CHECK: u64 = 10;
@@ -29,22 +31,63 @@ pub struct SlowDown {
 pub struct Loading {
     drive: Drive,
     height: f64,
+    ends: Ends,
+    initial: InitialVelocity,
     slow_down: Option<SlowDown>,
 }
 
 impl Loading {
-    /// The loading of `drive` on a specimen of this height (mm).
-    pub fn new(drive: Drive, height: f64) -> Self {
+    /// The loading of `drive` on a specimen of this height (mm), on the
+    /// driven `ends`, from the `initial` velocity field.
+    pub fn new(drive: Drive, height: f64, ends: Ends, initial: InitialVelocity) -> Self {
         Loading {
             drive,
             height,
+            ends,
+            initial,
             slow_down: None,
         }
     }
 
-    /// Velocity of the top face at time `t` (mm/s).
+    /// Velocity of the top face at time `t` (mm/s): the drive's, or half
+    /// of it when both ends are driven (the bottom moves at minus it).
     pub fn velocity(&self, t: f64) -> f64 {
-        self.drive.velocity(t)
+        self.drive.velocity(t) * self.ends.top_share()
+    }
+
+    /// Which ends are driven.
+    pub fn ends(&self) -> Ends {
+        self.ends
+    }
+
+    /// Sets the starting velocities: the driven faces' (the bottom's only
+    /// when both ends are driven), and with `initial = linear` every free
+    /// node's z between them, linear in its reference z. Returns the top
+    /// face's.
+    pub fn start<T: Real>(&self, model: &mut Model<T>) -> f64 {
+        let v_top = self.velocity(0.0);
+        let v_bottom = match self.ends {
+            Ends::Top => 0.0,
+            Ends::Both => -v_top,
+        };
+        if self.initial == InitialVelocity::Linear {
+            let z0 = model.bottom.first().map_or(0.0, |i| model.x0[*i as usize][2]);
+            for i in 0..model.v.len() {
+                if component(model.bc()[i], 2) == Component::Free {
+                    let s = (model.x0[i][2] - z0) / self.height;
+                    model.v[i][2] = v_bottom + (v_top - v_bottom) * s;
+                }
+            }
+        }
+        for i in &model.top {
+            model.v[*i as usize][2] = v_top;
+        }
+        if self.ends == Ends::Both {
+            for i in &model.bottom {
+                model.v[*i as usize][2] = v_bottom;
+            }
+        }
+        v_top
     }
 
     /// Where the slow-down began, if it did.
@@ -69,7 +112,7 @@ impl Loading {
             self.slow_down = Some(SlowDown {
                 time: state.time,
                 step: state.step,
-                strain: model.u[model.top[0] as usize][2] / self.height,
+                strain: model.elongation() / self.height,
             });
         }
     }

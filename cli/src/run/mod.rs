@@ -27,7 +27,7 @@ use hfdem_kernel::Real;
 
 pub use self::cracking::Cracking;
 pub use self::fracture::{Fracture, fracture};
-pub use self::loading::{DAMAGE_CHECK, SlowDown};
+pub use self::loading::{DAMAGE_CHECK, Loading, SlowDown};
 pub use self::progress::{Progress, Quiet};
 pub use self::setup::{
     FacetStrengths, TimeStep, build_extrinsic, build_model, drive, facet_strengths, scene_mesh, time_step,
@@ -39,7 +39,6 @@ pub use self::summary::{Crack, Summary};
 
 use self::damage::count_damage;
 use self::explicit_loop::explicit_loop;
-use self::loading::Loading;
 use self::observer::Observer;
 use self::progress::Reporter;
 use self::record::StressStrain;
@@ -52,7 +51,7 @@ use crate::Error;
 use crate::fragments::Fragment;
 use crate::insertion::insert;
 use crate::output::{self, Row};
-use crate::scene::{Insertion, Precision, Scene};
+use crate::scene::{Ends, Insertion, Precision, Scene};
 use crate::solver::Model;
 
 /// What a finished run hands back.
@@ -128,7 +127,15 @@ fn simulate<T: Real>(
         (write && out.vtu).then(|| Snapshots::new(&out.dir, &cmesh, area, onset_strain, out.snapshots));
     let mut reporter = Reporter(progress);
     let criteria = StopCriteria::new(&scene.loading, &cmesh, area);
-    let loading = Loading::new(drive(scene, &model), lz);
+    let loading = Loading::new(
+        drive(scene, &model),
+        lz,
+        scene.loading.ends,
+        scene.loading.initial,
+    );
+    if scene.loading.ends == Ends::Both {
+        model.drive_bottom();
+    }
     let sample_strain = onset_strain / out.rows_per_onset_strain as f64;
     let cracking = extrinsic.map(|x| Cracking::new(x, scene.time.safety, scene.time.young_fraction));
     let mut stepper = Stepper::start(&mut model, loading, ts.dt, sample_strain, cracking);

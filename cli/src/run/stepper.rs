@@ -12,6 +12,7 @@ use super::loading::{Loading, SlowDown};
 use super::observer::{Needs, StepView};
 use super::state::{Peak, StepState};
 use crate::Error;
+use crate::scene::Ends;
 use crate::solver::Model;
 use crate::solver::extrinsic::InsertionReport;
 
@@ -28,6 +29,9 @@ pub struct Stepper {
     next_sample: f64,
     /// Top-face velocity of the last step.
     v_prev: f64,
+    /// The bottom face's reaction (N) at the last step, when both ends
+    /// are driven (else 0).
+    bottom_reaction: f64,
     /// The last step's forces took this step's node update (the last
     /// step was fused).
     fused: bool,
@@ -57,10 +61,7 @@ impl Stepper {
     ) -> Self {
         let started = Instant::now();
         let (_, rejected) = model.compute_forces(true);
-        let v_start = loading.velocity(0.0);
-        for i in &model.top {
-            model.v[*i as usize][2] = v_start;
-        }
+        let v_start = loading.start(model);
         let work = model.kinetic(dt);
         Stepper {
             dt,
@@ -70,6 +71,7 @@ impl Stepper {
             sample_strain,
             next_sample: 0.0,
             v_prev: v_start,
+            bottom_reaction: 0.0,
             fused: false,
             max_residual: 0.0,
             rejected,
@@ -108,7 +110,7 @@ impl Stepper {
         let s = &mut self.state;
         s.time += dt;
         s.step += 1;
-        s.strain = model.u[model.top[0] as usize][2] / self.height;
+        s.strain = model.elongation() / self.height;
         s.sampled = s.strain >= self.next_sample;
         s.energy = None;
         let needs = needs(s) | self.loading.needs(s);
@@ -132,6 +134,13 @@ impl Stepper {
         };
         let reaction = model.force_z(&model.top) + inertia;
         s.work += 0.5 * (reaction + s.reaction) * v_top * dt;
+        if self.loading.ends() == Ends::Both {
+            // The bottom face moves at -v_top: its reaction's work.
+            let mass: f64 = model.bottom.iter().map(|i| model.mass[*i as usize]).sum();
+            let bottom = model.force_z(&model.bottom) - mass * accel;
+            s.work -= 0.5 * (bottom + self.bottom_reaction) * v_top * dt;
+            self.bottom_reaction = bottom;
+        }
         s.reaction = reaction;
         s.stress = reaction / self.area;
         if let Some(mut energy) = energy {
@@ -185,7 +194,7 @@ impl Stepper {
         self.account(energy);
         let s = &mut self.state;
         s.sampled = false;
-        s.strain = model.u[model.top[0] as usize][2] / self.height;
+        s.strain = model.elongation() / self.height;
         self.seconds = self.started.elapsed().as_secs_f64();
         StepView {
             state: &self.state,

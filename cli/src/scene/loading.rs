@@ -24,6 +24,61 @@ pub struct Loading {
     pub end_strain: f64,
     /// Stop at this time at the latest (s); 0 = no limit.
     pub end_time: f64,
+    /// The velocity the specimen starts with: at rest (the paper's), or
+    /// `linear` in z between the driven ends, the field of the uniform
+    /// strain rate the drive imposes, so that no stress wave starts at
+    /// the loaded face.
+    #[serde(skip_serializing_if = "InitialVelocity::is_rest")]
+    pub initial: InitialVelocity,
+    /// Which ends are driven: the `top` at v0 on the fixed bottom (the
+    /// paper's), or `both`, the top at +v0/2 and the bottom at -v0/2 (the
+    /// same strain rate v0 / Lz, the specimen's centre at rest).
+    #[serde(skip_serializing_if = "Ends::is_top")]
+    pub ends: Ends,
+}
+
+/// The initial velocity of the specimen (`loading.initial`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum InitialVelocity {
+    /// At rest; only the driven faces move (default).
+    #[default]
+    Rest,
+    /// Every node at `v_bottom + (v_top - v_bottom) (z - z_bottom) / Lz`
+    /// along z, the driven faces' starting velocities.
+    Linear,
+}
+
+impl InitialVelocity {
+    fn is_rest(&self) -> bool {
+        *self == InitialVelocity::Rest
+    }
+}
+
+/// The driven ends of the specimen (`loading.ends`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Ends {
+    /// The top face at v0, the bottom face fixed in z (default).
+    #[default]
+    Top,
+    /// The top face at +v0/2, the bottom face at -v0/2.
+    Both,
+}
+
+impl Ends {
+    fn is_top(&self) -> bool {
+        *self == Ends::Top
+    }
+
+    /// The share of the drive's velocity the top face moves at (the
+    /// bottom moves at the rest, reversed).
+    pub fn top_share(self) -> f64 {
+        match self {
+            Ends::Top => 1.0,
+            Ends::Both => 0.5,
+        }
+    }
 }
 
 impl Default for Loading {
@@ -36,6 +91,8 @@ impl Default for Loading {
             stop_fraction: 0.05,
             end_strain: 0.01,
             end_time: 0.0,
+            initial: InitialVelocity::Rest,
+            ends: Ends::Top,
         }
     }
 }

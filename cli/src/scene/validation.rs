@@ -110,6 +110,12 @@ impl Scene {
                 ),
             ));
         }
+        if l.initial == super::InitialVelocity::Linear && l.ramp_time > 0.0 {
+            return Err(invalid(
+                "loading.initial",
+                "`linear` starts at the drive's velocity, which a ramp (loading.ramp_time > 0) sets to 0; use one or the other",
+            ));
+        }
         if !(l.slow_down_time.is_finite() && l.slow_down_time >= 0.0) {
             return Err(invalid("loading.slow_down_time", "must be finite and >= 0"));
         }

@@ -14,6 +14,9 @@ pub mod bc {
     pub const FIX_Z: u8 = 4;
     /// v_z prescribed (the loaded top face).
     pub const DRIVE_Z: u8 = 8;
+    /// With `DRIVE_Z`: driven at minus the loading velocity (the bottom
+    /// face when both ends are driven).
+    pub const REVERSE_Z: u8 = 16;
 }
 
 /// What the flags prescribe for one component of a node.
@@ -25,6 +28,9 @@ pub enum Component {
     Fixed,
     /// Driven at the loading velocity (z of the top face, unless fixed).
     Driven,
+    /// Driven at minus the loading velocity (z of the bottom face when
+    /// both ends are driven).
+    Reversed,
 }
 
 /// Component `d` (0, 1, 2 for x, y, z) of a node with flags `flag`: the
@@ -35,7 +41,11 @@ pub fn component(flag: u8, d: usize) -> Component {
     if flag & (1 << d) != 0 {
         Component::Fixed
     } else if d == 2 && flag & bc::DRIVE_Z != 0 {
-        Component::Driven
+        if flag & bc::REVERSE_Z != 0 {
+            Component::Reversed
+        } else {
+            Component::Driven
+        }
     } else {
         Component::Free
     }
@@ -43,7 +53,7 @@ pub fn component(flag: u8, d: usize) -> Component {
 
 /// A node's prescribed components after its update: fixed components at
 /// rest (`u_next = u + dt 0`), driven ones at `v_top` (`u_next = u + dt
-/// v_top`), from the displacements `u` before the step. Free components
+/// v_top`), reversed ones at `-v_top`, from the displacements `u` before the step. Free components
 /// are left as the update wrote them.
 #[inline(always)]
 pub fn constrain(flag: u8, dt: f64, v_top: f64, u: &[f64; 3], v: &mut [f64; 3], un: &mut [f64; 3]) {
@@ -55,6 +65,7 @@ pub fn constrain(flag: u8, dt: f64, v_top: f64, u: &[f64; 3], v: &mut [f64; 3], 
             Component::Free => continue,
             Component::Fixed => 0.0,
             Component::Driven => v_top,
+            Component::Reversed => -v_top,
         };
         v[d] = velocity;
         un[d] = u[d] + dt * velocity;
@@ -114,6 +125,11 @@ mod tests {
         assert_eq!(component(bc::DRIVE_Z, 2), Component::Driven);
         assert_eq!(component(bc::DRIVE_Z, 0), Component::Free);
         assert_eq!(component(bc::DRIVE_Z | bc::FIX_Z, 2), Component::Fixed);
+        assert_eq!(component(bc::DRIVE_Z | bc::REVERSE_Z, 2), Component::Reversed);
+        assert_eq!(component(bc::REVERSE_Z, 2), Component::Free);
+        let (mut v, mut un) = ([1.0; 3], [2.0; 3]);
+        constrain(bc::DRIVE_Z | bc::REVERSE_Z, 0.5, 4.0, &[1.0; 3], &mut v, &mut un);
+        assert_eq!((v, un), ([1.0, 1.0, -4.0], [2.0, 2.0, -1.0]));
         let (mut v, mut un) = ([1.0; 3], [2.0; 3]);
         constrain(
             bc::FIX_Y | bc::DRIVE_Z,

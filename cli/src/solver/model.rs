@@ -5,7 +5,7 @@ use hfdem_kernel::{CohesiveLaw, CohesiveState, ExtrinsicLaw, MIN_STRENGTH_FRACTI
 use rayon::prelude::*;
 
 use super::cohesive::{Cohesive, POINTS};
-use super::constraints::{Component, Constraints, component};
+use super::constraints::{Component, Constraints, bc, component};
 use super::contributor::Contributors;
 use super::faces::Faces;
 use super::layout::{CHUNK, PARALLEL_PARTS, Part};
@@ -306,6 +306,25 @@ impl<T: Real> Model<T> {
                 v[d] - 0.5 * dt * f[d].to_f64() * self.inv_mass[i]
             }
         })
+    }
+
+    /// Elongation of the specimen (mm): the z-displacement of the top face
+    /// less that of the bottom face (0 while the bottom is fixed).
+    pub fn elongation(&self) -> f64 {
+        let z = |nodes: &[u32]| nodes.first().map_or(0.0, |i| self.u[*i as usize][2]);
+        z(&self.top) - z(&self.bottom)
+    }
+
+    /// Both ends driven: the bottom face's z moves at minus the loading
+    /// velocity instead of staying fixed ([`bc::REVERSE_Z`]).
+    pub fn drive_bottom(&mut self) {
+        let bottom = self.bottom.clone();
+        self.update_bc(|flags| {
+            for i in bottom {
+                let f = &mut flags[i as usize];
+                *f = (*f & !bc::FIX_Z) | bc::DRIVE_Z | bc::REVERSE_Z;
+            }
+        });
     }
 
     /// Sum of the internal z-forces over `nodes` (N), in list order.
