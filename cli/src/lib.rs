@@ -12,6 +12,7 @@ pub mod disjoint_sets;
 pub mod drive;
 pub mod error;
 pub mod flaws;
+pub mod fragmentation;
 pub mod fragments;
 pub mod gmsh;
 pub mod insertion;

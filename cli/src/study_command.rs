@@ -14,6 +14,7 @@ use crate::study::convergence::{ConvergenceStudy, Law, Model, Pair, STUDY_VELOCI
 use crate::study::insertion::InsertionStudy;
 use crate::study::mesh::MeshStudy;
 use crate::study::pareto::ParetoStudy;
+use crate::study::rate::{RATES, RateStudy};
 use crate::study::weibull::WeibullStudy;
 use crate::study::{Ensemble, Execute, Execution, Plan, Shard, execute, merge};
 
@@ -43,6 +44,12 @@ pub enum StudyKind {
         mut_arg("v0", |a| a.help("Top velocity v0 (mm/s); default: 100 on the built-in scene, the scene's own with --scene"))
     )]
     Convergence(ConvergenceArgs),
+    /// Dynamic tension across strain rates (linear start, both ends driven) with fragment statistics against the rate laws; 5 realizations unless told.
+    #[command(
+        mut_arg("realizations", |a| a.default_value("5")),
+        mut_arg("v0", |a| a.help("Not used: each rate sets v0 = rate x Lz (refused if given)"))
+    )]
+    Rate(RateArgs),
     /// Merge the `runs/` of sharded study folders and write the outputs.
     Merge(MergeArgs),
 }
@@ -189,6 +196,23 @@ pub struct InsertionArgs {
     /// Table 2 cases (`--cases 1 2` or `--cases 1,2`).
     #[arg(long, num_args = 1.., value_delimiter = ',', default_values_t = [1u8, 2, 3, 4])]
     pub cases: Vec<u8>,
+}
+
+/// Options of `hfdem study rate`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct RateArgs {
+    /// Common options.
+    #[command(flatten)]
+    pub common: CommonArgs,
+    /// Strain rates eps_dot = v0 / Lz (1/s).
+    #[arg(long, num_args = 1.., value_delimiter = ',', default_values_t = RATES)]
+    pub rates: Vec<f64>,
+    /// Table 2 mesh case.
+    #[arg(long, default_value_t = 1)]
+    pub case: u8,
+    /// Strength model and cohesive law (`model-law`, as in `study convergence`).
+    #[arg(long, default_value = "flaws-extrinsic")]
+    pub series: Pair,
 }
 
 /// Options of `hfdem study convergence` (5 realizations on the cases
@@ -347,6 +371,24 @@ pub fn plan(kind: &StudyKind) -> Result<Option<(Plan, PathBuf, Execute)>, Error>
                     rate_velocity: a.rate_velocity,
                 }),
                 a.common.out("studies/convergence"),
+                a.common.how()?,
+            )
+        }
+        StudyKind::Rate(a) => {
+            if a.common.v0.is_some() {
+                return Err(Error::InvalidValue {
+                    field: "--v0".into(),
+                    reason: "the rate study sets v0 = rate x Lz for each rate (give --rates)".into(),
+                });
+            }
+            (
+                Plan::Rate(RateStudy {
+                    ensemble: a.common.ensemble()?,
+                    rates: a.rates.clone(),
+                    case: a.case,
+                    pair: a.series,
+                }),
+                a.common.out("studies/rate"),
                 a.common.how()?,
             )
         }

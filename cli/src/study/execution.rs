@@ -63,7 +63,12 @@ fn run_one(spec: &RunSpec) -> Result<Record, Error> {
     let outcome = pool.install(|| run(&scene, &mut Quiet, spec.write));
     let (measures, error, curve) = match outcome {
         Ok(r) => (
-            Some(Measures::of(&r.summary)),
+            Some(Measures {
+                fragment_sizes: spec
+                    .keep_fragments
+                    .then(|| r.fragments.iter().map(|f| f.size).collect()),
+                ..Measures::of(&r.summary)
+            }),
             None,
             r.rows.iter().map(|row| [row.strain, row.stress]).collect(),
         ),

@@ -32,6 +32,7 @@ pub mod figures;
 pub mod insertion;
 pub mod mesh;
 pub mod pareto;
+pub mod rate;
 pub mod weibull;
 
 mod data;

@@ -9,7 +9,7 @@ use super::data::write_data;
 use super::groups::group_stats;
 use super::record::Record;
 use super::spec::RunSpec;
-use super::{convergence, insertion, mesh, pareto, weibull};
+use super::{convergence, insertion, mesh, pareto, rate, weibull};
 use crate::Error;
 
 /// The study folder's plan file.
@@ -30,6 +30,8 @@ pub enum Plan {
     Insertion(insertion::InsertionStudy),
     /// Strength models x cohesive laws against mesh size, with the rate check (issue 16).
     Convergence(convergence::ConvergenceStudy),
+    /// Dynamic tension across strain rates with fragment statistics (issue 17).
+    Rate(rate::RateStudy),
 }
 
 impl Plan {
@@ -41,6 +43,7 @@ impl Plan {
             Plan::Pareto(s) => s.specs(dir),
             Plan::Insertion(s) => s.specs(dir),
             Plan::Convergence(s) => s.specs(dir),
+            Plan::Rate(s) => s.specs(dir),
         }?;
         for s in &specs {
             s.scene.validate()?;
@@ -64,6 +67,7 @@ impl Plan {
             Plan::Pareto(s) => s.write_outputs(dir, specs, records, &stats),
             Plan::Insertion(s) => s.write_outputs(dir, specs, records, &stats),
             Plan::Convergence(s) => s.write_outputs(dir, specs, records),
+            Plan::Rate(s) => s.write_outputs(dir, specs, records),
         }
     }
 
@@ -88,6 +92,7 @@ impl Plan {
             Plan::Pareto(_) => "pareto",
             Plan::Insertion(_) => "insertion",
             Plan::Convergence(_) => "convergence",
+            Plan::Rate(_) => "rate",
         }
     }
 }

@@ -54,6 +54,11 @@ pub struct Measures {
     /// was kept).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub crack: Option<CrackMeasures>,
+    /// Every fragment's equivalent size (6 V / pi)^(1/3) (mm), in the
+    /// order of `fragments.csv`, for the studies that keep them
+    /// ([`crate::study::RunSpec::keep_fragments`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fragment_sizes: Option<Vec<f64>>,
 }
 
 /// What a study keeps of a run's crack statistics ([`crate::run::Crack`]).
@@ -131,6 +136,7 @@ impl Measures {
                 mean_abs_nz: s.crack.mean_abs_nz,
                 projected_area: s.crack.projected_area_ratio * s.size[0] * s.size[1],
             }),
+            fragment_sizes: None,
         }
     }
 

@@ -40,6 +40,9 @@ pub struct RunSpec {
     pub scene: Scene,
     /// Write the run's own outputs (CSV, summary, VTU, plot).
     pub write: bool,
+    /// Keep every fragment's equivalent size in the record (studies of
+    /// fragmentation; the others keep the count only).
+    pub keep_fragments: bool,
 }
 
 /// Formats a number for a file name (`10`, `10.5`, `0.25`).

@@ -91,6 +91,41 @@ impl Pair {
     pub fn name(self) -> String {
         format!("{}-{}", self.model.name(), self.law.name())
     }
+
+    /// Sets the strength model and the cohesive law of `s` to this
+    /// series' (the rest of the scene is left as it is).
+    pub fn apply(self, s: &mut Scene) {
+        let weibull = |s: &mut Scene| {
+            s.strength_model = StrengthModel::Weibull;
+            // The `[flaws]` section applies to the flaw model only.
+            s.flaws = FlawScene::default();
+        };
+        match self.model {
+            Model::Paper => weibull(s),
+            Model::WeakestLink => {
+                weibull(s);
+                s.weibull.area_modulus = s.weibull.modulus;
+            }
+            Model::Flaws => s.strength_model = StrengthModel::Flaws,
+        }
+        // The table's penalty unless the law is the scaled one.
+        s.cohesive.penalty = PenaltyModel::Table;
+        let intrinsic = |s: &mut Scene| {
+            s.cohesive.insertion = Insertion::Intrinsic;
+            s.cohesive.inserted_law = InsertedLaw::Rigid;
+        };
+        match self.law {
+            Law::Intrinsic => intrinsic(s),
+            Law::Scaled => {
+                intrinsic(s);
+                scaled_penalty(s);
+            }
+            Law::Extrinsic => {
+                s.cohesive.insertion = Insertion::Extrinsic;
+                s.cohesive.inserted_law = InsertedLaw::Shifted;
+            }
+        }
+    }
 }
 
 fn unknown(what: &str, text: &str, names: &[&str]) -> String {
@@ -380,36 +415,7 @@ impl ConvergenceStudy {
         }
         s.mesh.file = None;
         s.seed = run.seed;
-        let weibull = |s: &mut Scene| {
-            s.strength_model = StrengthModel::Weibull;
-            // The `[flaws]` section applies to the flaw model only.
-            s.flaws = FlawScene::default();
-        };
-        match run.pair.model {
-            Model::Paper => weibull(&mut s),
-            Model::WeakestLink => {
-                weibull(&mut s);
-                s.weibull.area_modulus = s.weibull.modulus;
-            }
-            Model::Flaws => s.strength_model = StrengthModel::Flaws,
-        }
-        // The table's penalty unless the law is the scaled one.
-        s.cohesive.penalty = PenaltyModel::Table;
-        let intrinsic = |s: &mut Scene| {
-            s.cohesive.insertion = Insertion::Intrinsic;
-            s.cohesive.inserted_law = InsertedLaw::Rigid;
-        };
-        match run.pair.law {
-            Law::Intrinsic => intrinsic(&mut s),
-            Law::Scaled => {
-                intrinsic(&mut s);
-                scaled_penalty(&mut s);
-            }
-            Law::Extrinsic => {
-                s.cohesive.insertion = Insertion::Extrinsic;
-                s.cohesive.inserted_law = InsertedLaw::Shifted;
-            }
-        }
+        run.pair.apply(&mut s);
         if let Some(v) = run.rate {
             at_velocity(&mut s, v);
         }
@@ -467,6 +473,7 @@ impl ConvergenceStudy {
                     seed: run.seed,
                     scene,
                     write: true,
+                    keep_fragments: false,
                 }
             })
             .collect())

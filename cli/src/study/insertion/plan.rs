@@ -104,6 +104,7 @@ impl InsertionStudy {
                         seed,
                         scene,
                         write: true,
+                        keep_fragments: false,
                     });
                 }
             }

@@ -71,6 +71,7 @@ impl MeshStudy {
                         seed,
                         scene,
                         write: true,
+                        keep_fragments: false,
                     });
                 }
             }

@@ -329,6 +329,7 @@ impl ParetoStudy {
                     seed,
                     scene,
                     write: false,
+                    keep_fragments: false,
                 });
             }
         }

@@ -78,6 +78,7 @@ impl WeibullStudy {
                     seed,
                     scene,
                     write: true,
+                    keep_fragments: false,
                 });
             }
         }

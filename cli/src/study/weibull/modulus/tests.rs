@@ -118,6 +118,7 @@ fn analyse_reads_curves_and_csv_works() {
         seed: 1,
         scene: scene.clone(),
         write: true,
+        keep_fragments: false,
     };
     let record = |id: &str| Record {
         id: id.into(),

@@ -1,0 +1,161 @@
+//! The rate study's table: one row per strain rate with the means of its
+//! realizations and the rate laws' values, `rate.csv`.
+
+use std::fmt::Write as _;
+
+use super::RateStudy;
+use crate::fragmentation::Brittle;
+use crate::study::convergence::standard_error;
+use crate::study::record::{Measures, Record};
+use crate::study::spec::RunSpec;
+use crate::study::statistics::Moments;
+
+/// Fragments smaller than this many elements across are the mesh's, not
+/// the physics' (issue 17's flag).
+pub const MESH_LIMIT: f64 = 3.0;
+
+/// One strain rate of the study.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RateRow {
+    /// Strain rate (1/s).
+    pub rate: f64,
+    /// Top velocity v0 = rate Lz (mm/s): the ends at +-v0/2.
+    pub v0: f64,
+    /// Peak stress (MPa) of the realizations.
+    pub strength: Moments,
+    /// Mean peak stress over that of the lowest rate (the dynamic
+    /// increase factor), if both have results.
+    pub dif: Option<f64>,
+    /// Strain at the peak.
+    pub strain_at_peak: Moments,
+    /// Dissipated energy (N mm).
+    pub dissipated: Moments,
+    /// Fragments per run.
+    pub fragments: Moments,
+    /// Each run's mean fragment size (mm): the number mean of its
+    /// fragments' equivalent sizes.
+    pub size: Moments,
+    /// Element size (mm): the edge of the regular tet of the mesh's mean
+    /// tet volume, (6 sqrt 2 V / tets)^(1/3).
+    pub element: f64,
+    /// Runs whose mean fragment is smaller than [`MESH_LIMIT`] elements.
+    pub mesh_limited: usize,
+    /// Grady's size (mm).
+    pub grady: f64,
+    /// Glenn & Chudnovsky's size (mm).
+    pub glenn_chudnovsky: f64,
+    /// Zhou, Molinari & Ramesh's size (mm).
+    pub zhou: f64,
+    /// Wall time of its runs, setup and loop (s).
+    pub wall: f64,
+    /// Steps per run.
+    pub steps: Moments,
+}
+
+/// The mean of a run's fragment sizes (mm); `None` without sizes.
+pub fn mean_size(m: &Measures) -> Option<f64> {
+    let s = m.fragment_sizes.as_ref().filter(|s| !s.is_empty())?;
+    Some(s.iter().sum::<f64>() / s.len() as f64)
+}
+
+/// Elements across a fragment of mean size `size` in a mesh of element
+/// size `element`.
+pub fn elements_per_fragment(size: f64, element: f64) -> f64 {
+    size / element
+}
+
+/// The rows of the rates with at least one result, ascending.
+pub fn rate_rows(study: &RateStudy, specs: &[RunSpec], records: &[Option<Record>]) -> Vec<RateRow> {
+    let base = &study.ensemble.base;
+    let material = Brittle::of(base);
+    let sp = &base.specimen;
+    let volume = sp.lx * sp.ly * sp.lz;
+    let measured = |rate: f64| -> Vec<&Measures> {
+        let group = format!("{rate} /s");
+        specs
+            .iter()
+            .zip(records)
+            .filter(|(s, _)| s.group == group)
+            .filter_map(|(_, r)| r.as_ref()?.measures.as_ref())
+            .collect()
+    };
+    let of =
+        |ms: &[&Measures], f: fn(&Measures) -> f64| Moments::of(&ms.iter().map(|m| f(m)).collect::<Vec<_>>());
+    let rates = study.sorted_rates();
+    let reference = rates.first().map(|r| of(&measured(*r), |m| m.strength).mean);
+    let mut rows = Vec::new();
+    for rate in rates {
+        let ms = measured(rate);
+        if ms.is_empty() {
+            continue;
+        }
+        let tets = of(&ms, |m| m.tets as f64).mean;
+        let element = (6.0 * 2f64.sqrt() * volume / tets).cbrt();
+        let sizes: Vec<f64> = ms.iter().filter_map(|m| mean_size(m)).collect();
+        let strength = of(&ms, |m| m.strength);
+        rows.push(RateRow {
+            rate,
+            v0: rate * sp.lz,
+            dif: reference
+                .filter(|r| r.is_finite() && *r > 0.0)
+                .map(|r| strength.mean / r),
+            strength,
+            strain_at_peak: of(&ms, |m| m.strain_at_peak),
+            dissipated: of(&ms, |m| m.dissipated),
+            fragments: of(&ms, |m| m.fragments as f64),
+            mesh_limited: sizes
+                .iter()
+                .filter(|s| elements_per_fragment(**s, element) < MESH_LIMIT)
+                .count(),
+            size: Moments::of(&sizes),
+            element,
+            grady: material.grady(rate),
+            glenn_chudnovsky: material.glenn_chudnovsky(rate),
+            zhou: material.zhou_molinari_ramesh(rate),
+            wall: ms.iter().map(|m| m.wall_seconds()).sum(),
+            steps: of(&ms, |m| m.steps as f64),
+        });
+    }
+    rows
+}
+
+fn se(m: &Moments) -> String {
+    standard_error(m).map_or(String::new(), |e| format!("{e:.6e}"))
+}
+
+/// `rate.csv`: one line per rate.
+pub fn rate_csv(rows: &[RateRow]) -> String {
+    let mut out = String::from(
+        "rate_per_s,v0_mm_s,runs,strength_mpa,strength_se,dif,strain_at_peak,dissipated_nmm,fragments,\
+         mean_fragment_size_mm,size_se,element_mm,mesh_limited_runs,grady_mm,glenn_chudnovsky_mm,zhou_mm,wall_s,steps\n",
+    );
+    for r in rows {
+        let _ = writeln!(
+            out,
+            "{},{},{},{:.6e},{},{},{:.6e},{:.6e},{:.3},{},{},{:.6e},{},{:.6e},{:.6e},{:.6e},{:.1},{:.0}",
+            r.rate,
+            r.v0,
+            r.strength.n,
+            r.strength.mean,
+            se(&r.strength),
+            r.dif.map_or(String::new(), |d| format!("{d:.6}")),
+            r.strain_at_peak.mean,
+            r.dissipated.mean,
+            r.fragments.mean,
+            if r.size.n > 0 {
+                format!("{:.6e}", r.size.mean)
+            } else {
+                String::new()
+            },
+            se(&r.size),
+            r.element,
+            r.mesh_limited,
+            r.grady,
+            r.glenn_chudnovsky,
+            r.zhou,
+            r.wall,
+            r.steps.mean
+        );
+    }
+    out
+}
