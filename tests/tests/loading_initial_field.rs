@@ -12,6 +12,7 @@ use hfdem::insertion::insert;
 use hfdem::run::{Loading, build_model, drive, scene_mesh, time_step};
 use hfdem::scene::{Ends, InitialVelocity, Scene};
 use hfdem::solver::Model;
+use hfdem::solver::constraints::{Component, component};
 use hfdem::solver::solid::{TetGeometry, strain, stress};
 
 const V0: f64 = 1e4;
@@ -56,8 +57,10 @@ fn driven(scene: &Scene, steps: usize) -> (Model, f64) {
     let dt = time_step(scene, &model).dt;
     let l = &scene.loading;
     let loading = Loading::new(drive(scene, &model), model.size[2], l.ends, l.initial);
-    if l.ends == Ends::Both {
-        model.drive_bottom();
+    match l.ends {
+        Ends::Top => {}
+        Ends::Both => model.drive_bottom(),
+        Ends::Expansion => model.drive_expansion(),
     }
     loading.start(&mut model);
     model.compute_forces(false);
@@ -179,4 +182,78 @@ fn linear_start_with_a_ramp_is_refused() {
     s.loading.ramp_time = 1e-7;
     let err = s.validate().unwrap_err().to_string();
     assert!(err.contains("loading.initial"), "{err}");
+}
+
+/// A 0.5 mm cube (box mesher, h = 0.1 mm) under uniform expansion from
+/// the linear field: every face moves out along its normal at the
+/// expansion's velocity, the box strains alike in x, y and z (a
+/// hydrostatic stress), and the energy account closes through `run`.
+#[test]
+fn expansion_strains_a_cube_alike_in_every_direction() {
+    let mut s = scene(InitialVelocity::Linear, Ends::Expansion);
+    s.specimen.lx = 0.5;
+    s.specimen.ly = 0.5;
+    s.specimen.lz = 0.5;
+    s.mesh.h = Some(0.1);
+    let steps = 40;
+    let (model, t) = driven(&s, steps);
+    let v_top = 0.5 * V0;
+    let e = model.expansion().expect("an expansion");
+    // Driven components at v_top g t, free ones near it (the field is
+    // the uniform one).
+    let mut worst_free = 0.0f64;
+    for i in 0..model.x0.len() {
+        let g = e.scale(&model.x0[i]);
+        for (d, g) in g.iter().enumerate() {
+            let want = v_top * g * t;
+            let off = (model.u[i][d] - want).abs() / (v_top * t);
+            if component(model.bc()[i], d) == Component::Driven {
+                assert!(
+                    off < 1e-9,
+                    "node {i} component {d}: {} against {want}",
+                    model.u[i][d]
+                );
+            } else {
+                worst_free = worst_free.max(off);
+            }
+        }
+    }
+    // The volume-weighted mean stress is hydrostatic.
+    let (lambda, mu) = model.elastic.lame();
+    let (mut sum, mut vol) = ([0.0; 3], 0.0);
+    for (tet, g) in model.tets.iter().zip(&model.geo) {
+        let u = tet.map(|n| model.u[n as usize]);
+        let sig = stress(lambda, mu, &strain(g, &u));
+        for d in 0..3 {
+            sum[d] += g.volume * sig[d];
+        }
+        vol += g.volume;
+    }
+    let mean = sum.map(|x| x / vol);
+    let rate_strain = v_top / e.half * t;
+    println!(
+        "cube after {steps} steps: mean stress {mean:.2?} MPa (3K eps = {:.2}), largest free-node departure {worst_free:.2e} of v_top t",
+        (3.0 * lambda + 2.0 * mu) * rate_strain
+    );
+    let avg = (mean[0] + mean[1] + mean[2]) / 3.0;
+    for m in mean {
+        assert!((m / avg - 1.0).abs() < 0.03, "{mean:?}");
+    }
+    // The tets take the strain less the penalty springs' share, which on
+    // a 0.1 mm mesh under hydrostatic strain is large: 3K / (K1 h) is
+    // about 0.2, and 0.76 of 3K eps was measured (the springs' openings
+    // also move the free nodes off the uniform field by about a tenth of
+    // the faces' travel, printed above).
+    let bulk = (3.0 * lambda + 2.0 * mu) * rate_strain;
+    assert!(avg < bulk && avg > 0.6 * bulk, "{avg} against 3K eps = {bulk}");
+
+    // Through `run`, to half the onset strain: the balance closes.
+    s.loading.end_strain = 0.5 * s.onset_strain();
+    let r = hfdem::run::run(&s, &mut hfdem::run::Quiet, false).unwrap();
+    assert_eq!(r.summary.failed, 0);
+    assert!(
+        r.summary.max_balance_error < 0.01,
+        "{}",
+        r.summary.max_balance_error
+    );
 }

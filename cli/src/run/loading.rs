@@ -66,9 +66,22 @@ impl Loading {
     /// face's.
     pub fn start<T: Real>(&self, model: &mut Model<T>) -> f64 {
         let v_top = self.velocity(0.0);
+        if let Some(e) = model.expansion() {
+            let linear = self.initial == InitialVelocity::Linear;
+            for i in 0..model.v.len() {
+                let g = e.scale(&model.x0[i]);
+                let flag = model.bc()[i];
+                for (d, g) in g.iter().enumerate() {
+                    if linear || component(flag, d) != Component::Free {
+                        model.v[i][d] = v_top * g;
+                    }
+                }
+            }
+            return v_top;
+        }
         let v_bottom = match self.ends {
             Ends::Top => 0.0,
-            Ends::Both => -v_top,
+            Ends::Both | Ends::Expansion => -v_top,
         };
         if self.initial == InitialVelocity::Linear {
             let z0 = model.bottom.first().map_or(0.0, |i| model.x0[*i as usize][2]);
@@ -82,7 +95,7 @@ impl Loading {
         for i in &model.top {
             model.v[*i as usize][2] = v_top;
         }
-        if self.ends == Ends::Both {
+        if self.ends != Ends::Top {
             for i in &model.bottom {
                 model.v[*i as usize][2] = v_bottom;
             }

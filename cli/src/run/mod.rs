@@ -133,8 +133,10 @@ fn simulate<T: Real>(
         scene.loading.ends,
         scene.loading.initial,
     );
-    if scene.loading.ends == Ends::Both {
-        model.drive_bottom();
+    match scene.loading.ends {
+        Ends::Top => {}
+        Ends::Both => model.drive_bottom(),
+        Ends::Expansion => model.drive_expansion(),
     }
     let sample_strain = onset_strain / out.rows_per_onset_strain as f64;
     let cracking = extrinsic.map(|x| Cracking::new(x, scene.time.safety, scene.time.young_fraction));

@@ -29,8 +29,9 @@ pub struct Stepper {
     next_sample: f64,
     /// Top-face velocity of the last step.
     v_prev: f64,
-    /// The bottom face's reaction (N) at the last step, when both ends
-    /// are driven (else 0).
+    /// The bottom face's reaction (N) at the last step when both ends
+    /// are driven, under uniform expansion the driven nodes' reaction on
+    /// their drive ([`Model::expansion_reaction`]); else 0.
     bottom_reaction: f64,
     /// The last step's forces took this step's node update (the last
     /// step was fused).
@@ -133,7 +134,14 @@ impl Stepper {
             0.0
         };
         let reaction = model.force_z(&model.top) + inertia;
-        s.work += 0.5 * (reaction + s.reaction) * v_top * dt;
+        if self.loading.ends() == Ends::Expansion {
+            // Every driven component works.
+            let driven = model.expansion_reaction(accel);
+            s.work += 0.5 * (driven + self.bottom_reaction) * v_top * dt;
+            self.bottom_reaction = driven;
+        } else {
+            s.work += 0.5 * (reaction + s.reaction) * v_top * dt;
+        }
         if self.loading.ends() == Ends::Both {
             // The bottom face moves at -v_top: its reaction's work.
             let mass: f64 = model.bottom.iter().map(|i| model.mass[*i as usize]).sum();

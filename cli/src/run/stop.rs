@@ -32,6 +32,7 @@ pub struct StopCriteria<'a> {
     cmesh: &'a CohesiveMesh,
     area: f64,
     stop_fraction: f64,
+    post_peak_strain: f64,
     end_strain: f64,
     end_time: f64,
 }
@@ -43,6 +44,7 @@ impl<'a> StopCriteria<'a> {
             cmesh,
             area,
             stop_fraction: loading.stop_fraction,
+            post_peak_strain: loading.post_peak_strain,
             end_strain: loading.end_strain,
             end_time: loading.end_time,
         }
@@ -73,11 +75,13 @@ impl<'a> StopCriteria<'a> {
     /// Broken: both faces unloaded (the bottom lags the top by a wave
     /// transit) and the specimen in two pieces, checked every
     /// FRAGMENT_CHECK steps while unloaded; past twice the peak strain
-    /// every crack link has opened far beyond delta_c, so stop anyway.
+    /// every crack link has opened far beyond delta_c, so stop anyway;
+    /// never before `post_peak_strain` times the strain at the peak.
     fn broken<T: Real>(&self, s: &StepState, model: &Model<T>) -> bool {
         let (peak, fraction) = (s.peak, self.stop_fraction);
         peak.stress > 0.0
             && s.strain > peak.strain
+            && s.strain >= self.post_peak_strain * peak.strain
             && fraction > 0.0
             && s.stress < fraction * peak.stress
             && (-model.force_z(&model.bottom) / self.area) < fraction * peak.stress

@@ -22,6 +22,11 @@ pub struct Loading {
     pub stop_fraction: f64,
     /// Stop at this engineering strain at the latest.
     pub end_strain: f64,
+    /// With the post-peak stop: run on at least to this multiple of the
+    /// strain at the peak (0 = off), so that the fragments a fast run
+    /// makes after its peak have formed when it stops.
+    #[serde(skip_serializing_if = "is_zero")]
+    pub post_peak_strain: f64,
     /// Stop at this time at the latest (s); 0 = no limit.
     pub end_time: f64,
     /// The velocity the specimen starts with: at rest (the paper's), or
@@ -31,10 +36,15 @@ pub struct Loading {
     #[serde(skip_serializing_if = "InitialVelocity::is_rest")]
     pub initial: InitialVelocity,
     /// Which ends are driven: the `top` at v0 on the fixed bottom (the
-    /// paper's), or `both`, the top at +v0/2 and the bottom at -v0/2 (the
-    /// same strain rate v0 / Lz, the specimen's centre at rest).
+    /// paper's), `both`, the top at +v0/2 and the bottom at -v0/2 (the
+    /// same strain rate v0 / Lz, the specimen's centre at rest), or
+    /// `expansion`, every face (see [`Ends::Expansion`]).
     #[serde(skip_serializing_if = "Ends::is_top")]
     pub ends: Ends,
+}
+
+fn is_zero(x: &f64) -> bool {
+    *x == 0.0
 }
 
 /// The initial velocity of the specimen (`loading.initial`).
@@ -64,6 +74,12 @@ pub enum Ends {
     Top,
     /// The top face at +v0/2, the bottom face at -v0/2.
     Both,
+    /// Uniform expansion: every face of the box moves out along its
+    /// normal, the normal component of its nodes driven at `(v0 / Lz)
+    /// (x0_d - centre_d)` (the z faces at +-v0/2), the tangential ones
+    /// free, so that the box strains at v0 / Lz alike in x, y and z and a
+    /// crack crossing a face can open there; no other support.
+    Expansion,
 }
 
 impl Ends {
@@ -76,7 +92,7 @@ impl Ends {
     pub fn top_share(self) -> f64 {
         match self {
             Ends::Top => 1.0,
-            Ends::Both => 0.5,
+            Ends::Both | Ends::Expansion => 0.5,
         }
     }
 }
@@ -90,6 +106,7 @@ impl Default for Loading {
             slow_down_time: 0.0,
             stop_fraction: 0.05,
             end_strain: 0.01,
+            post_peak_strain: 0.0,
             end_time: 0.0,
             initial: InitialVelocity::Rest,
             ends: Ends::Top,

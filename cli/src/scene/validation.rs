@@ -123,6 +123,9 @@ impl Scene {
             return Err(invalid("loading.stop_fraction", "must lie in [0, 1)"));
         }
         positive("loading.end_strain", l.end_strain)?;
+        if !(l.post_peak_strain.is_finite() && l.post_peak_strain >= 0.0) {
+            return Err(invalid("loading.post_peak_strain", "must be finite and >= 0"));
+        }
         if !(l.end_time.is_finite() && l.end_time >= 0.0) {
             return Err(invalid("loading.end_time", "must be finite and >= 0"));
         }

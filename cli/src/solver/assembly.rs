@@ -310,7 +310,9 @@ impl<T: Real> Model<T> {
     /// for the `top` and `bottom` nodes and the tets with slow faces (see
     /// [`Model::force`]). Returns the points the kernel rejected.
     pub fn forces_then_advance(&mut self, dt: f64, v_top: f64) -> usize {
-        if self.faces.is_none() || !self.contributors.is_empty() {
+        // The fused update applies the flags block by block, without the
+        // node scales of a uniform expansion.
+        if self.faces.is_none() || !self.contributors.is_empty() || self.constraints.expansion.is_some() {
             let (_, rejected) = self.compute_forces(false);
             self.advance(dt, v_top);
             return rejected;

@@ -8,7 +8,7 @@ use hfdem_kernel::Real;
 
 use rayon::prelude::*;
 
-use super::constraints::{Component, Constraints, component, constrain};
+use super::constraints::{Component, Constraints, component, constrain, constrain_scaled};
 use super::lanes::{Arith, Baseline, LANES, Lanes, Simd, spread_nodes};
 use super::layout::CHUNK;
 
@@ -81,10 +81,10 @@ pub fn advance<T: Real>(
             .zip(inv_mass.chunks(CHUNK).zip(force.chunks(CHUNK)))
             .for_each(update);
     }
-    for (saved, (i, flag)) in constraints.saved.iter().zip(&constraints.nodes) {
+    for (k, (saved, (i, flag))) in constraints.saved.iter().zip(&constraints.nodes).enumerate() {
         let i = *i as usize;
         if let (Some(v), Some(u)) = (v.get_mut(i), u.get_mut(i)) {
-            constrain(*flag, dt, v_top, saved, v, u);
+            constrain_scaled(*flag, dt, v_top, constraints.scale.get(k), saved, v, u);
         }
     }
 }

@@ -17,6 +17,28 @@ pub mod bc {
     /// With `DRIVE_Z`: driven at minus the loading velocity (the bottom
     /// face when both ends are driven).
     pub const REVERSE_Z: u8 = 16;
+    /// v_x prescribed (uniform expansion: every boundary node).
+    pub const DRIVE_X: u8 = 32;
+    /// v_y prescribed (uniform expansion).
+    pub const DRIVE_Y: u8 = 64;
+}
+
+/// Uniform expansion: a driven component `d` of a node at reference
+/// position `x0` moves at `v_top (x0_d - centre_d) / half`, so that the
+/// z faces move at `+-v_top` and every section strains at `v_top / half`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Expansion {
+    /// Centre of the expansion (mm): the box's.
+    pub centre: [f64; 3],
+    /// Half the box's height (mm).
+    pub half: f64,
+}
+
+impl Expansion {
+    /// The velocity scale of a node at `x0`: its velocity over `v_top`.
+    pub fn scale(&self, x0: &[f64; 3]) -> [f64; 3] {
+        std::array::from_fn(|d| (x0[d] - self.centre[d]) / self.half)
+    }
 }
 
 /// What the flags prescribe for one component of a node.
@@ -40,6 +62,8 @@ pub enum Component {
 pub fn component(flag: u8, d: usize) -> Component {
     if flag & (1 << d) != 0 {
         Component::Fixed
+    } else if (d == 0 && flag & bc::DRIVE_X != 0) || (d == 1 && flag & bc::DRIVE_Y != 0) {
+        Component::Driven
     } else if d == 2 && flag & bc::DRIVE_Z != 0 {
         if flag & bc::REVERSE_Z != 0 {
             Component::Reversed
@@ -57,6 +81,21 @@ pub fn component(flag: u8, d: usize) -> Component {
 /// are left as the update wrote them.
 #[inline(always)]
 pub fn constrain(flag: u8, dt: f64, v_top: f64, u: &[f64; 3], v: &mut [f64; 3], un: &mut [f64; 3]) {
+    constrain_scaled(flag, dt, v_top, None, u, v, un);
+}
+
+/// [`constrain`] with the driven components at `v_top scale[d]` when a
+/// scale is given (uniform expansion, [`Expansion::scale`]).
+#[inline(always)]
+pub fn constrain_scaled(
+    flag: u8,
+    dt: f64,
+    v_top: f64,
+    scale: Option<&[f64; 3]>,
+    u: &[f64; 3],
+    v: &mut [f64; 3],
+    un: &mut [f64; 3],
+) {
     if flag == 0 {
         return;
     }
@@ -64,7 +103,7 @@ pub fn constrain(flag: u8, dt: f64, v_top: f64, u: &[f64; 3], v: &mut [f64; 3], 
         let velocity = match component(flag, d) {
             Component::Free => continue,
             Component::Fixed => 0.0,
-            Component::Driven => v_top,
+            Component::Driven => scale.map_or(v_top, |g| v_top * g[d]),
             Component::Reversed => -v_top,
         };
         v[d] = velocity;
@@ -83,9 +122,29 @@ pub struct Constraints {
     /// Per block of `4 LANES` nodes (the face assembly's blocks of a
     /// fully split mesh): whether any of its nodes has a flag.
     pub(crate) blocks: Vec<bool>,
+    /// Uniform expansion, if the driven components move with it.
+    pub(crate) expansion: Option<Expansion>,
+    /// Under uniform expansion, the velocity scale of each node of
+    /// `nodes` ([`Expansion::scale`]); empty otherwise.
+    pub(crate) scale: Vec<[f64; 3]>,
 }
 
 impl Constraints {
+    /// From the flags ([`bc`]) of the nodes; under uniform `expansion`,
+    /// with the scales of the nodes at reference positions `x0`.
+    pub(crate) fn with_expansion(flags: &[u8], expansion: Option<Expansion>, x0: &[[f64; 3]]) -> Self {
+        let mut c = Self::new(flags);
+        if let Some(e) = expansion {
+            c.scale = c
+                .nodes
+                .iter()
+                .map(|(i, _)| x0.get(*i as usize).map_or([0.0; 3], |x| e.scale(x)))
+                .collect();
+            c.expansion = Some(e);
+        }
+        c
+    }
+
     /// From the flags ([`bc`]) of the nodes.
     pub(crate) fn new(flags: &[u8]) -> Self {
         let nodes: Vec<(u32, u8)> = flags
@@ -102,6 +161,8 @@ impl Constraints {
             saved: vec![[0.0; 3]; nodes.len()],
             nodes,
             blocks,
+            expansion: None,
+            scale: Vec::new(),
         }
     }
 
@@ -110,6 +171,7 @@ impl Constraints {
         core::mem::size_of_val(self.nodes.as_slice())
             + core::mem::size_of_val(self.saved.as_slice())
             + core::mem::size_of_val(self.blocks.as_slice())
+            + core::mem::size_of_val(self.scale.as_slice())
     }
 }
 
@@ -127,6 +189,26 @@ mod tests {
         assert_eq!(component(bc::DRIVE_Z | bc::FIX_Z, 2), Component::Fixed);
         assert_eq!(component(bc::DRIVE_Z | bc::REVERSE_Z, 2), Component::Reversed);
         assert_eq!(component(bc::REVERSE_Z, 2), Component::Free);
+        assert_eq!(component(bc::DRIVE_X, 0), Component::Driven);
+        assert_eq!(component(bc::DRIVE_Y, 1), Component::Driven);
+        assert_eq!(component(bc::DRIVE_X, 1), Component::Free);
+        let (mut v, mut un) = ([1.0; 3], [2.0; 3]);
+        let all = bc::DRIVE_X | bc::DRIVE_Y | bc::DRIVE_Z;
+        constrain_scaled(
+            all,
+            0.5,
+            4.0,
+            Some(&[0.5, -1.0, 0.25]),
+            &[1.0; 3],
+            &mut v,
+            &mut un,
+        );
+        assert_eq!((v, un), ([2.0, -4.0, 1.0], [2.0, -1.0, 1.5]));
+        let e = Expansion {
+            centre: [1.0, 1.0, 1.0],
+            half: 0.5,
+        };
+        assert_eq!(e.scale(&[1.5, 0.5, 1.25]), [1.0, -1.0, 0.5]);
         let (mut v, mut un) = ([1.0; 3], [2.0; 3]);
         constrain(bc::DRIVE_Z | bc::REVERSE_Z, 0.5, 4.0, &[1.0; 3], &mut v, &mut un);
         assert_eq!((v, un), ([1.0, 1.0, -4.0], [2.0, 2.0, -1.0]));

@@ -5,7 +5,7 @@ use hfdem_kernel::{CohesiveLaw, CohesiveState, ExtrinsicLaw, MIN_STRENGTH_FRACTI
 use rayon::prelude::*;
 
 use super::cohesive::{Cohesive, POINTS};
-use super::constraints::{Component, Constraints, bc, component};
+use super::constraints::{Component, Constraints, Expansion, bc, component};
 use super::contributor::Contributors;
 use super::faces::Faces;
 use super::layout::{CHUNK, PARALLEL_PARTS, Part};
@@ -273,7 +273,7 @@ impl<T: Real> Model<T> {
     /// and rebuilds what [`Model::advance`] derives from them.
     pub fn update_bc(&mut self, edit: impl FnOnce(&mut [u8])) {
         edit(&mut self.bc);
-        self.constraints = Constraints::new(&self.bc);
+        self.constraints = Constraints::with_expansion(&self.bc, self.constraints.expansion, &self.x0);
     }
 
     /// Kinetic energy `sum m v^2 / 2` (N mm) at the last full step, with
@@ -325,6 +325,67 @@ impl<T: Real> Model<T> {
                 *f = (*f & !bc::FIX_Z) | bc::DRIVE_Z | bc::REVERSE_Z;
             }
         });
+    }
+
+    /// Uniform expansion (`loading.ends = "expansion"`): every node on a
+    /// face of the bounding box has the component normal to that face
+    /// driven (two on an edge, three at a corner), at `v_top (x0_d -
+    /// centre_d) / (Lz / 2)` ([`Expansion`]): each face moves out along
+    /// its normal, so the z faces move at `+-v_top` and the box strains
+    /// alike in x, y and z, while the tangential components stay free, so
+    /// that a crack crossing a face can open there. No other support (the
+    /// drive leaves no rigid-body mode).
+    pub fn drive_expansion(&mut self) {
+        let mut lo = [f64::INFINITY; 3];
+        let mut hi = [f64::NEG_INFINITY; 3];
+        for p in &self.x0 {
+            for d in 0..3 {
+                lo[d] = lo[d].min(p[d]);
+                hi[d] = hi[d].max(p[d]);
+            }
+        }
+        let tol = 1e-9 * (0..3).map(|d| hi[d] - lo[d]).fold(0.0, f64::max);
+        self.set_expansion(Some(Expansion {
+            centre: std::array::from_fn(|d| 0.5 * (lo[d] + hi[d])),
+            half: 0.5 * (hi[2] - lo[2]),
+        }));
+        const DRIVE: [u8; 3] = [bc::DRIVE_X, bc::DRIVE_Y, bc::DRIVE_Z];
+        let driven: Vec<u8> = (self.x0.iter())
+            .map(|p| {
+                (0..3)
+                    .filter(|d| (p[*d] - lo[*d]).abs() <= tol || (p[*d] - hi[*d]).abs() <= tol)
+                    .fold(0u8, |f, d| f | DRIVE[d])
+            })
+            .collect();
+        self.update_bc(|flags| flags.copy_from_slice(&driven));
+    }
+
+    /// The uniform expansion the driven components move with, if any.
+    pub fn expansion(&self) -> Option<Expansion> {
+        self.constraints.expansion
+    }
+
+    /// Sets the uniform expansion (and the node scales it gives).
+    pub fn set_expansion(&mut self, expansion: Option<Expansion>) {
+        self.constraints = Constraints::with_expansion(&self.bc, expansion, &self.x0);
+    }
+
+    /// Under uniform expansion, the driven nodes' reaction projected on
+    /// their drive, `sum (f_d + m a g_d) g_d` over the driven components
+    /// (g the node's scale, `a` the drive's acceleration): the power the
+    /// drive delivers is this times `v_top`. 0 without an expansion.
+    pub fn expansion_reaction(&self, accel: f64) -> f64 {
+        let c = &self.constraints;
+        let mut r = 0.0;
+        for ((i, flag), g) in c.nodes.iter().zip(&c.scale) {
+            let i = *i as usize;
+            for (d, g) in g.iter().enumerate() {
+                if component(*flag, d) == Component::Driven {
+                    r += (self.force[i][d].to_f64() + self.mass[i] * accel * g) * g;
+                }
+            }
+        }
+        r
     }
 
     /// Sum of the internal z-forces over `nodes` (N), in list order.

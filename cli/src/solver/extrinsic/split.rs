@@ -78,6 +78,7 @@ impl Extrinsic {
                 flags[n] = model.bc()[o];
             }
         }
+        new.set_expansion(model.expansion());
         new.update_bc(|bc| bc.copy_from_slice(&flags));
         // Cohesive states by facet (both models order their elements by
         // part, so through the candidate each names).

@@ -142,7 +142,11 @@ pub fn figures(
         .filter(|r| r.size.n > 0)
         .map(|r| (r.rate, r.size))
         .collect();
-    let mut f = measured(&format!("{name}: mean fragment size ± 1 s.e."), 0, &sizes);
+    let mut f = measured(
+        &format!("{name}: volume-weighted mean fragment size ± 1 s.e."),
+        0,
+        &sizes,
+    );
     f.push(line("Grady (1988)".into(), 1, curve(rows, |r| m.grady(r))));
     f.push(line(
         "Glenn & Chudnovsky (1986)".into(),

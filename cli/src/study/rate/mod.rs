@@ -16,7 +16,9 @@ use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
-pub use self::table::{RateRow, elements_per_fragment, rate_csv, rate_rows};
+pub use self::table::{
+    MAJOR_SHARE, RateRow, elements_per_fragment, major_fragments, mean_size, rate_csv, rate_rows,
+};
 use super::convergence::Pair;
 use super::record::Record;
 use super::spec::{Ensemble, RunSpec, tag};
@@ -26,6 +28,11 @@ use crate::scene::{Ends, InitialVelocity, Scene};
 /// The strain rates (1/s) of the study unless told: the paper's 0.4 /s
 /// (v0 = 1 mm/s on Lz = 2.5 mm), then decades to 4e5 /s.
 pub const RATES: [f64; 7] = [0.4, 4.0, 40.0, 400.0, 4e3, 4e4, 4e5];
+
+/// Each run goes on after its post-peak drop to this multiple of its
+/// strain at the peak, so that a fast run's fragments, which form after
+/// its peak, are there when it stops.
+pub const POST_PEAK_STRAIN: f64 = 3.0;
 
 /// The strain-rate study: the base scene on one mesh with one strength
 /// model and cohesive law, at each rate, with `realizations` seeds.
@@ -52,7 +59,8 @@ impl RateStudy {
 
     /// The scene of one run: the base scene on the case with the pair's
     /// model and law, at v0 = rate Lz from the linear field, both ends
-    /// driven, no ramp and no adaptive phase.
+    /// driven, no ramp and no adaptive phase, on to [`POST_PEAK_STRAIN`]
+    /// times the strain at the peak.
     pub fn scene(&self, rate: f64, seed: u64) -> Scene {
         let mut s = self.ensemble.base.clone();
         s.mesh.case = self.case;
@@ -67,6 +75,7 @@ impl RateStudy {
         l.ramp_time = 0.0;
         l.fast_velocity = 0.0;
         l.end_time = 0.0;
+        l.post_peak_strain = POST_PEAK_STRAIN;
         s
     }
 

@@ -16,23 +16,24 @@ use crate::study::spec::RunSpec;
 /// What sets a rate's fragment size.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Regime {
-    /// At most one crack on average (2.5 fragments or fewer): the
-    /// specimen breaks where its weakest flaw is, not at a spacing the
-    /// rate sets.
+    /// At most one crack: 2.5 major fragments or fewer on average
+    /// ([`crate::study::rate::MAJOR_SHARE`]); the specimen breaks where its
+    /// weakest flaw is, not at a spacing the rate sets.
     Specimen,
-    /// Every run's mean fragment is smaller than [`MESH_LIMIT`] elements.
+    /// Several cracks, but every run's mean fragment is smaller than
+    /// [`MESH_LIMIT`] elements.
     Mesh,
-    /// Neither: several cracks, and the mesh resolves the fragments.
+    /// Several cracks, and the mesh resolves the fragments.
     Resolved,
 }
 
-/// Mean fragments per run at or below which a rate counts as one crack.
+/// Mean major fragments per run at or below which a rate counts as one crack.
 pub const ONE_CRACK: f64 = 2.5;
 
 impl Regime {
     /// The regime of a row.
     pub fn of(row: &RateRow) -> Regime {
-        if row.fragments.mean <= ONE_CRACK {
+        if row.major.n > 0 && row.major.mean <= ONE_CRACK {
             Regime::Specimen
         } else if row.size.n > 0 && row.mesh_limited == row.size.n {
             Regime::Mesh
@@ -68,7 +69,7 @@ pub fn report(study: &RateStudy, specs: &[RunSpec], records: &[Option<Record>], 
         out,
         "Setting: Table 2 Case {} mesh, series `{}`, {} realization(s) per rate from seed {}, rates {:?} /s \
          (v0 = rate x Lz, Lz = {lz} mm). Every run starts from the linear velocity field of its rate with both \
-         ends driven at ±v0/2 (docs/theory.md#high-rate-loading) and stops after the post-peak drop or at strain {}. \
+         ends driven at ±v0/2 (docs/theory.md#high-rate-loading) and stops after the post-peak drop once past {} times its strain at the peak, or at strain {}. \
          The runs took {wall:.1} s of wall time in all (setup and loop, summed over runs; `--jobs` runs them in \
          parallel).\n",
         study.case,
@@ -76,6 +77,7 @@ pub fn report(study: &RateStudy, specs: &[RunSpec], records: &[Option<Record>], 
         study.ensemble.realizations,
         study.ensemble.first_seed,
         study.sorted_rates(),
+        super::POST_PEAK_STRAIN,
         base.loading.end_strain,
     );
     let _ = writeln!(
@@ -89,13 +91,13 @@ pub fn report(study: &RateStudy, specs: &[RunSpec], records: &[Option<Record>], 
     );
     out.push_str(
         "| rate (1/s) | v0 (mm/s) | runs | peak stress (MPa) ± s.e. | DIF | strain at peak (1e-3) | dissipated (N mm) | \
-         fragments | mean size (mm) ± s.e. | elements across | runs < 3 elements | Grady (mm) | Glenn-Chudnovsky (mm) | \
-         Zhou et al. (mm) | regime | wall (s) |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
+         fragments | major fragments | mean size (mm) ± s.e. | elements across | runs < 3 elements | Grady (mm) | Glenn-Chudnovsky (mm) | \
+         Zhou et al. (mm) | regime | wall (s) |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
     );
     for r in rows {
         let _ = writeln!(
             out,
-            "| {} | {} | {} | {} | {} | {:.3} | {:.4e} | {:.1} | {} | {} | {} | {:.3e} | {:.3e} | {:.3e} | {} | {:.1} |",
+            "| {} | {} | {} | {} | {} | {:.3} | {:.4e} | {:.1} | {:.1} | {} | {} | {} | {:.3e} | {:.3e} | {:.3e} | {} | {:.1} |",
             r.rate,
             r.v0,
             r.strength.n,
@@ -104,6 +106,7 @@ pub fn report(study: &RateStudy, specs: &[RunSpec], records: &[Option<Record>], 
             r.strain_at_peak.mean * 1e3,
             r.dissipated.mean,
             r.fragments.mean,
+            r.major.mean,
             if r.size.n > 0 {
                 pm(r.size.mean, standard_error(&r.size), 4)
             } else {
@@ -179,13 +182,13 @@ fn findings(out: &mut String, rows: &[RateRow], lz: f64) {
         let rates: Vec<String> = these.iter().map(|r| r.rate.to_string()).collect();
         let line = match regime {
             Regime::Specimen => format!(
-                "- One crack at {} /s ({} fragments on average): the weakest flaw, not the rate, places it (the \
+                "- One crack at {} /s ({} major fragments on average): the weakest flaw, not the rate, places it (the \
                  flaw-governed regime of Levy & Molinari 2010); Grady's size there, {}, {} the specimen's height \
                  Lz = {lz} mm.",
                 rates.join(", "),
                 these
                     .iter()
-                    .map(|r| format!("{:.1}", r.fragments.mean))
+                    .map(|r| format!("{:.1}", r.major.mean))
                     .collect::<Vec<_>>()
                     .join(", "),
                 these
@@ -200,7 +203,7 @@ fn findings(out: &mut String, rows: &[RateRow], lz: f64) {
                 }
             ),
             Regime::Mesh => format!(
-                "- Mesh-limited at {} /s: every run's mean fragment is under {MESH_LIMIT} elements ({:.3} mm), so \
+                "- Mesh-limited at {} /s: several cracks, and every run's mean fragment is under {MESH_LIMIT} elements ({:.3} mm), so \
                  the mesh, not the physics, sets the size; the laws there: Grady {}, Zhou et al. {}.",
                 rates.join(", "),
                 MESH_LIMIT * these[0].element,

@@ -32,9 +32,12 @@ pub struct RateRow {
     pub dissipated: Moments,
     /// Fragments per run.
     pub fragments: Moments,
-    /// Each run's mean fragment size (mm): the number mean of its
-    /// fragments' equivalent sizes.
+    /// Each run's mean fragment size (mm): the volume-weighted mean of
+    /// its fragments' equivalent sizes ([`mean_size`]).
     pub size: Moments,
+    /// Each run's major fragments: those holding at least
+    /// [`MAJOR_SHARE`] of the specimen's volume.
+    pub major: Moments,
     /// Element size (mm): the edge of the regular tet of the mesh's mean
     /// tet volume, (6 sqrt 2 V / tets)^(1/3).
     pub element: f64,
@@ -52,10 +55,27 @@ pub struct RateRow {
     pub steps: Moments,
 }
 
-/// The mean of a run's fragment sizes (mm); `None` without sizes.
+/// A fragment holding at least this share of the specimen's volume is a
+/// major one: the pieces a crack pattern makes, not the debris of single
+/// tets that break off along a crack.
+pub const MAJOR_SHARE: f64 = 0.05;
+
+/// A run's mean fragment size (mm): the volume-weighted mean of its
+/// fragments' equivalent sizes, `sum V s / sum V = sum s^4 / sum s^3`,
+/// which the few large pieces set and the debris barely moves (a number
+/// mean of two halves and three single tets would be half a half's size);
+/// `None` without sizes.
 pub fn mean_size(m: &Measures) -> Option<f64> {
     let s = m.fragment_sizes.as_ref().filter(|s| !s.is_empty())?;
-    Some(s.iter().sum::<f64>() / s.len() as f64)
+    let v: f64 = s.iter().map(|x| x.powi(3)).sum();
+    (v > 0.0).then(|| s.iter().map(|x| x.powi(4)).sum::<f64>() / v)
+}
+
+/// A run's major fragments ([`MAJOR_SHARE`]); `None` without sizes.
+pub fn major_fragments(m: &Measures) -> Option<usize> {
+    let s = m.fragment_sizes.as_ref().filter(|s| !s.is_empty())?;
+    let v: f64 = s.iter().map(|x| x.powi(3)).sum();
+    Some(s.iter().filter(|x| x.powi(3) >= MAJOR_SHARE * v).count())
 }
 
 /// Elements across a fragment of mean size `size` in a mesh of element
@@ -108,6 +128,11 @@ pub fn rate_rows(study: &RateStudy, specs: &[RunSpec], records: &[Option<Record>
                 .filter(|s| elements_per_fragment(**s, element) < MESH_LIMIT)
                 .count(),
             size: Moments::of(&sizes),
+            major: Moments::of(
+                &ms.iter()
+                    .filter_map(|m| major_fragments(m).map(|n| n as f64))
+                    .collect::<Vec<_>>(),
+            ),
             element,
             grady: material.grady(rate),
             glenn_chudnovsky: material.glenn_chudnovsky(rate),
@@ -127,12 +152,12 @@ fn se(m: &Moments) -> String {
 pub fn rate_csv(rows: &[RateRow]) -> String {
     let mut out = String::from(
         "rate_per_s,v0_mm_s,runs,strength_mpa,strength_se,dif,strain_at_peak,dissipated_nmm,fragments,\
-         mean_fragment_size_mm,size_se,element_mm,mesh_limited_runs,grady_mm,glenn_chudnovsky_mm,zhou_mm,wall_s,steps\n",
+         major_fragments,mean_fragment_size_mm,size_se,element_mm,mesh_limited_runs,grady_mm,glenn_chudnovsky_mm,zhou_mm,wall_s,steps\n",
     );
     for r in rows {
         let _ = writeln!(
             out,
-            "{},{},{},{:.6e},{},{},{:.6e},{:.6e},{:.3},{},{},{:.6e},{},{:.6e},{:.6e},{:.6e},{:.1},{:.0}",
+            "{},{},{},{:.6e},{},{},{:.6e},{:.6e},{:.3},{:.3},{},{},{:.6e},{},{:.6e},{:.6e},{:.6e},{:.1},{:.0}",
             r.rate,
             r.v0,
             r.strength.n,
@@ -142,6 +167,7 @@ pub fn rate_csv(rows: &[RateRow]) -> String {
             r.strain_at_peak.mean,
             r.dissipated.mean,
             r.fragments.mean,
+            r.major.mean,
             if r.size.n > 0 {
                 format!("{:.6e}", r.size.mean)
             } else {
