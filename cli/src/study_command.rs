@@ -14,7 +14,7 @@ use crate::study::convergence::{ConvergenceStudy, Law, Model, Pair, STUDY_VELOCI
 use crate::study::insertion::InsertionStudy;
 use crate::study::mesh::MeshStudy;
 use crate::study::pareto::ParetoStudy;
-use crate::study::rate::{RATES, RateStudy};
+use crate::study::rate::{CUBE, Cube, RATES, RateStudy};
 use crate::study::weibull::WeibullStudy;
 use crate::study::{Ensemble, Execute, Execution, Plan, Shard, execute, merge};
 
@@ -213,6 +213,15 @@ pub struct RateArgs {
     /// Strength model and cohesive law (`model-law`, as in `study convergence`).
     #[arg(long, default_value = "flaws-extrinsic")]
     pub series: Pair,
+    /// From this strain rate (1/s) up, also a cube under uniform expansion (0: none).
+    #[arg(long, default_value_t = CUBE.from)]
+    pub cube_from: f64,
+    /// The cube's side (mm).
+    #[arg(long, default_value_t = CUBE.size)]
+    pub cube_size: f64,
+    /// The cube's mesh size (mm, the box mesher's h).
+    #[arg(long, default_value_t = CUBE.h)]
+    pub cube_h: f64,
 }
 
 /// Options of `hfdem study convergence` (5 realizations on the cases
@@ -387,6 +396,11 @@ pub fn plan(kind: &StudyKind) -> Result<Option<(Plan, PathBuf, Execute)>, Error>
                     rates: a.rates.clone(),
                     case: a.case,
                     pair: a.series,
+                    cube: (a.cube_from > 0.0).then_some(Cube {
+                        from: a.cube_from,
+                        size: a.cube_size,
+                        h: a.cube_h,
+                    }),
                 }),
                 a.common.out("studies/rate"),
                 a.common.how()?,

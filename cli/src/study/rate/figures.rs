@@ -4,8 +4,8 @@
 
 use std::path::Path;
 
-use super::RateStudy;
 use super::table::{MESH_LIMIT, RateRow};
+use super::{Geometry, RateStudy};
 use crate::Error;
 use crate::fragmentation::{Brittle, fit_kimberley, kimberley};
 use crate::study::convergence::standard_error;
@@ -80,7 +80,7 @@ pub fn kimberley_rate(rows: &[RateRow]) -> Option<f64> {
 pub fn figures(
     dir: &Path,
     study: &RateStudy,
-    rows: &[RateRow],
+    (rows, cube): (&[RateRow], &[RateRow]),
     specs: &[RunSpec],
     records: &[Option<Record>],
 ) -> Result<(), Error> {
@@ -158,6 +158,25 @@ pub fn figures(
         3,
         curve(rows, |r| m.zhou_molinari_ramesh(r)),
     ));
+    let cube_sizes: Vec<(f64, Moments)> = cube
+        .iter()
+        .filter(|r| r.size.n > 0)
+        .map(|r| (r.rate, r.size))
+        .collect();
+    if !cube_sizes.is_empty() {
+        f.extend(measured(
+            "cube under expansion: volume-weighted mean size",
+            5,
+            &cube_sizes,
+        ));
+    }
+    if let Some(e) = cube.first().map(|r| r.element) {
+        f.push(line(
+            format!("{MESH_LIMIT} cube elements ({:.3} mm)", MESH_LIMIT * e),
+            6,
+            curve(rows, |_| MESH_LIMIT * e),
+        ));
+    }
     if let Some(e) = rows.first().map(|r| r.element) {
         f.push(line(
             format!("{MESH_LIMIT} elements ({:.3} mm)", MESH_LIMIT * e),
@@ -184,8 +203,12 @@ pub fn figures(
         }
     };
     let mut c = Vec::new();
-    for (k, row) in picks.iter().enumerate() {
-        let group = format!("{} /s", row.rate);
+    let mut picks: Vec<(&RateRow, Geometry)> = picks.into_iter().map(|r| (r, Geometry::Bar)).collect();
+    if let Some(r) = cube.iter().rev().find(|r| r.size.n > 0) {
+        picks.push((r, Geometry::Cube));
+    }
+    for (k, (row, geometry)) in picks.iter().enumerate() {
+        let group = geometry.group(row.rate);
         let mut pooled: Vec<f64> = specs
             .iter()
             .zip(records)

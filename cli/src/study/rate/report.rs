@@ -59,17 +59,23 @@ fn pm(mean: f64, se: Option<f64>, digits: usize) -> String {
 }
 
 /// The report.
-pub fn report(study: &RateStudy, specs: &[RunSpec], records: &[Option<Record>], rows: &[RateRow]) -> String {
+pub fn report(
+    study: &RateStudy,
+    specs: &[RunSpec],
+    records: &[Option<Record>],
+    (rows, cube): (&[RateRow], &[RateRow]),
+) -> String {
     let base = &study.ensemble.base;
     let m = Brittle::of(base);
     let lz = base.specimen.lz;
     let mut out = report_header("Dynamic tension across strain rates (issue 17)", specs, records);
-    let wall: f64 = rows.iter().map(|r| r.wall).sum();
+    let wall: f64 = rows.iter().chain(cube).map(|r| r.wall).sum();
     let _ = writeln!(
         out,
         "Setting: Table 2 Case {} mesh, series `{}`, {} realization(s) per rate from seed {}, rates {:?} /s \
          (v0 = rate x Lz, Lz = {lz} mm). Every run starts from the linear velocity field of its rate with both \
-         ends driven at ±v0/2 (docs/theory.md#high-rate-loading) and stops after the post-peak drop once past {} times its strain at the peak, or at strain {}. \
+         ends driven at ±v0/2 (docs/theory.md#high-rate-loading) and stops after the post-peak drop (the specimen in two pieces) or at strain {}: the fragments \
+         are those of that moment (docs/theory.md#fragmentation-and-rate-laws says why not later). \
          The runs took {wall:.1} s of wall time in all (setup and loop, summed over runs; `--jobs` runs them in \
          parallel).\n",
         study.case,
@@ -77,7 +83,6 @@ pub fn report(study: &RateStudy, specs: &[RunSpec], records: &[Option<Record>], 
         study.ensemble.realizations,
         study.ensemble.first_seed,
         study.sorted_rates(),
-        super::POST_PEAK_STRAIN,
         base.loading.end_strain,
     );
     let _ = writeln!(
@@ -89,6 +94,32 @@ pub fn report(study: &RateStudy, specs: &[RunSpec], records: &[Option<Record>], 
         m.cohesive_length(),
         m.characteristic_rate()
     );
+    out.push_str("## The bar\n\n");
+    table(&mut out, rows);
+    out.push('\n');
+    findings(&mut out, rows, lz);
+    if let (Some(c), false) = (&study.cube, cube.is_empty()) {
+        let _ = writeln!(
+            out,
+            "\n## The cube under uniform expansion\n\nFrom {} /s the study also runs a {} mm cube meshed at h = {} mm \
+             (`loading.ends = \"expansion\"`, same strain rate, v0 = rate x side), where the bar's elements are \
+             too coarse for the laws' fragment sizes. Its peak stress is the top face's under hydrostatic \
+             strain, not a uniaxial strength, so it has no DIF.\n",
+            c.from, c.size, c.h
+        );
+        table(&mut out, cube);
+        out.push('\n');
+        regimes(&mut out, cube, c.size);
+    }
+    out.push_str(
+        "\nFigures: `fig_strength_rate`, `fig_dif_rate`, `fig_fragment_size_rate`, `fig_size_distribution` \
+         (PNG and SVG); data: `rate.csv`, `runs.csv`, each run's `fragments.csv` in `runs/<id>/`.\n",
+    );
+    out
+}
+
+/// The table of one specimen's rates.
+fn table(out: &mut String, rows: &[RateRow]) {
     out.push_str(
         "| rate (1/s) | v0 (mm/s) | runs | peak stress (MPa) ± s.e. | DIF | strain at peak (1e-3) | dissipated (N mm) | \
          fragments | major fragments | mean size (mm) ± s.e. | elements across | runs < 3 elements | Grady (mm) | Glenn-Chudnovsky (mm) | \
@@ -96,7 +127,7 @@ pub fn report(study: &RateStudy, specs: &[RunSpec], records: &[Option<Record>], 
     );
     for r in rows {
         let _ = writeln!(
-            out,
+            *out,
             "| {} | {} | {} | {} | {} | {:.3} | {:.4e} | {:.1} | {:.1} | {} | {} | {} | {:.3e} | {:.3e} | {:.3e} | {} | {:.1} |",
             r.rate,
             r.v0,
@@ -125,13 +156,6 @@ pub fn report(study: &RateStudy, specs: &[RunSpec], records: &[Option<Record>], 
             r.wall
         );
     }
-    out.push('\n');
-    findings(&mut out, rows, lz);
-    out.push_str(
-        "\nFigures: `fig_strength_rate`, `fig_dif_rate`, `fig_fragment_size_rate`, `fig_size_distribution` \
-         (PNG and SVG); data: `rate.csv`, `runs.csv`, each run's `fragments.csv` in `runs/<id>/`.\n",
-    );
-    out
 }
 
 fn findings(out: &mut String, rows: &[RateRow], lz: f64) {
@@ -174,6 +198,12 @@ fn findings(out: &mut String, rows: &[RateRow], lz: f64) {
             ))
         );
     }
+    regimes(out, rows, lz);
+}
+
+/// The regime lines and the mesh-limited count of one specimen's rates
+/// (`lz`: its height).
+fn regimes(out: &mut String, rows: &[RateRow], lz: f64) {
     for regime in [Regime::Specimen, Regime::Mesh, Regime::Resolved] {
         let these: Vec<&RateRow> = rows.iter().filter(|r| Regime::of(r) == regime).collect();
         if these.is_empty() {

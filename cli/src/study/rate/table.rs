@@ -3,7 +3,7 @@
 
 use std::fmt::Write as _;
 
-use super::RateStudy;
+use super::{Geometry, RateStudy};
 use crate::fragmentation::Brittle;
 use crate::study::convergence::standard_error;
 use crate::study::record::{Measures, Record};
@@ -84,14 +84,25 @@ pub fn elements_per_fragment(size: f64, element: f64) -> f64 {
     size / element
 }
 
-/// The rows of the rates with at least one result, ascending.
-pub fn rate_rows(study: &RateStudy, specs: &[RunSpec], records: &[Option<Record>]) -> Vec<RateRow> {
+/// The rows of `geometry`'s rates with at least one result, ascending;
+/// the DIF is the bar's (the cube's hydrostatic peak has no quasi-static
+/// twin in the study).
+pub fn rate_rows(
+    study: &RateStudy,
+    specs: &[RunSpec],
+    records: &[Option<Record>],
+    geometry: Geometry,
+) -> Vec<RateRow> {
     let base = &study.ensemble.base;
     let material = Brittle::of(base);
     let sp = &base.specimen;
-    let volume = sp.lx * sp.ly * sp.lz;
+    let (volume, height) = match (geometry, &study.cube) {
+        (Geometry::Cube, Some(c)) => (c.size.powi(3), c.size),
+        (Geometry::Cube, None) => return Vec::new(),
+        (Geometry::Bar, _) => (sp.lx * sp.ly * sp.lz, sp.lz),
+    };
     let measured = |rate: f64| -> Vec<&Measures> {
-        let group = format!("{rate} /s");
+        let group = geometry.group(rate);
         specs
             .iter()
             .zip(records)
@@ -101,8 +112,15 @@ pub fn rate_rows(study: &RateStudy, specs: &[RunSpec], records: &[Option<Record>
     };
     let of =
         |ms: &[&Measures], f: fn(&Measures) -> f64| Moments::of(&ms.iter().map(|m| f(m)).collect::<Vec<_>>());
-    let rates = study.sorted_rates();
-    let reference = rates.first().map(|r| of(&measured(*r), |m| m.strength).mean);
+    let rates: Vec<f64> = study
+        .sorted_rates()
+        .into_iter()
+        .filter(|r| study.geometries(*r).contains(&geometry))
+        .collect();
+    let reference = match geometry {
+        Geometry::Bar => rates.first().map(|r| of(&measured(*r), |m| m.strength).mean),
+        Geometry::Cube => None,
+    };
     let mut rows = Vec::new();
     for rate in rates {
         let ms = measured(rate);
@@ -115,7 +133,7 @@ pub fn rate_rows(study: &RateStudy, specs: &[RunSpec], records: &[Option<Record>
         let strength = of(&ms, |m| m.strength);
         rows.push(RateRow {
             rate,
-            v0: rate * sp.lz,
+            v0: rate * height,
             dif: reference
                 .filter(|r| r.is_finite() && *r > 0.0)
                 .map(|r| strength.mean / r),
@@ -148,16 +166,16 @@ fn se(m: &Moments) -> String {
     standard_error(m).map_or(String::new(), |e| format!("{e:.6e}"))
 }
 
-/// `rate.csv`: one line per rate.
-pub fn rate_csv(rows: &[RateRow]) -> String {
+/// `rate.csv`: one line per rate of the `specimen` (`bar`, `cube`).
+pub fn rate_csv(rows: &[RateRow], specimen: &str) -> String {
     let mut out = String::from(
-        "rate_per_s,v0_mm_s,runs,strength_mpa,strength_se,dif,strain_at_peak,dissipated_nmm,fragments,\
+        "specimen,rate_per_s,v0_mm_s,runs,strength_mpa,strength_se,dif,strain_at_peak,dissipated_nmm,fragments,\
          major_fragments,mean_fragment_size_mm,size_se,element_mm,mesh_limited_runs,grady_mm,glenn_chudnovsky_mm,zhou_mm,wall_s,steps\n",
     );
     for r in rows {
         let _ = writeln!(
             out,
-            "{},{},{},{:.6e},{},{},{:.6e},{:.6e},{:.3},{:.3},{},{},{:.6e},{},{:.6e},{:.6e},{:.6e},{:.1},{:.0}",
+            "{specimen},{},{},{},{:.6e},{},{},{:.6e},{:.6e},{:.3},{:.3},{},{},{:.6e},{},{:.6e},{:.6e},{:.6e},{:.1},{:.0}",
             r.rate,
             r.v0,
             r.strength.n,
