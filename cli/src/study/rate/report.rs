@@ -16,6 +16,10 @@ use crate::study::spec::RunSpec;
 /// What sets a rate's fragment size.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Regime {
+    /// Fewer than 1.5 major fragments on average: the runs stopped (the
+    /// post-peak drop or the end strain) before the pieces separated, so
+    /// their fragments say nothing of the rate.
+    Unbroken,
     /// At most one crack: 2.5 major fragments or fewer on average
     /// ([`crate::study::rate::MAJOR_SHARE`]); the specimen breaks where its
     /// weakest flaw is, not at a spacing the rate sets.
@@ -27,13 +31,18 @@ pub enum Regime {
     Resolved,
 }
 
+/// Mean major fragments per run below which a rate's runs are unbroken.
+pub const UNBROKEN: f64 = 1.5;
+
 /// Mean major fragments per run at or below which a rate counts as one crack.
 pub const ONE_CRACK: f64 = 2.5;
 
 impl Regime {
     /// The regime of a row.
     pub fn of(row: &RateRow) -> Regime {
-        if row.major.n > 0 && row.major.mean <= ONE_CRACK {
+        if row.major.n > 0 && row.major.mean < UNBROKEN {
+            Regime::Unbroken
+        } else if row.major.n > 0 && row.major.mean <= ONE_CRACK {
             Regime::Specimen
         } else if row.size.n > 0 && row.mesh_limited == row.size.n {
             Regime::Mesh
@@ -44,6 +53,7 @@ impl Regime {
 
     fn name(self) -> &'static str {
         match self {
+            Regime::Unbroken => "unbroken at the stop",
             Regime::Specimen => "specimen-limited",
             Regime::Mesh => "mesh-limited",
             Regime::Resolved => "resolved",
@@ -204,13 +214,25 @@ fn findings(out: &mut String, rows: &[RateRow], lz: f64) {
 /// The regime lines and the mesh-limited count of one specimen's rates
 /// (`lz`: its height).
 fn regimes(out: &mut String, rows: &[RateRow], lz: f64) {
-    for regime in [Regime::Specimen, Regime::Mesh, Regime::Resolved] {
+    for regime in [Regime::Unbroken, Regime::Specimen, Regime::Mesh, Regime::Resolved] {
         let these: Vec<&RateRow> = rows.iter().filter(|r| Regime::of(r) == regime).collect();
         if these.is_empty() {
             continue;
         }
         let rates: Vec<String> = these.iter().map(|r| r.rate.to_string()).collect();
         let line = match regime {
+            Regime::Unbroken => format!(
+                "- Unbroken at the stop at {} /s ({} major fragments on average): the runs stopped at their \
+                 post-peak drop or end strain before the pieces separated, so their fragments say nothing of \
+                 the rate; they would need the post-peak phase that creates energy today \
+                 (docs/theory.md#fragmentation-and-rate-laws).",
+                rates.join(", "),
+                these
+                    .iter()
+                    .map(|r| format!("{:.1}", r.major.mean))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
             Regime::Specimen => format!(
                 "- One crack at {} /s ({} major fragments on average): the weakest flaw, not the rate, places it (the \
                  flaw-governed regime of Levy & Molinari 2010); Grady's size there, {}, {} the specimen's height \
