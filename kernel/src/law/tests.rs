@@ -287,3 +287,61 @@ fn f32_mode_i_works() {
     assert!(st.is_failed());
     assert!((st.dissipated - 0.04).abs() < 1e-5);
 }
+
+/// The work the tractions do along a slow path, by the trapezoid rule.
+fn work_along(
+    law: &CohesiveLaw<f64>,
+    s: f64,
+    path: impl Iterator<Item = Opening<f64>>,
+) -> (f64, CohesiveState<f64>, Opening<f64>) {
+    let mut st = CohesiveState::default();
+    let mut o = normal(0.0);
+    let mut t = law.update(s, &st, &o).traction;
+    let mut work = 0.0;
+    for next in path {
+        let up = law.update(s, &st, &next);
+        let tn = up.traction;
+        work += 0.5
+            * ((t.normal + tn.normal) * (next.normal - o.normal)
+                + (t.shear1 + tn.shear1) * (next.shear1 - o.shear1)
+                + (t.shear2 + tn.shear2) * (next.shear2 - o.shear2));
+        (st, t, o) = (up.state, tn, next);
+    }
+    (work, st, o)
+}
+
+#[test]
+fn energy_balances_along_cyclic_mixed_mode_paths() {
+    // Unloading and reloading cycles of growing amplitude whose direction
+    // wanders (and dips into compression): the work done equals the stored
+    // plus the dissipated energy, with or without a change of mode mix.
+    let law = paper();
+    for (turn, offset) in [(0.0, 0.0), (0.0, 2e-6), (2e-3, 2e-6), (1e-2, 0.0)] {
+        let mut x: u64 = 12345;
+        let mut rnd = move || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            (x % 2001) as f64 / 1000.0 - 1.0
+        };
+        let n = 400_000;
+        let (mut a, mut b) = (0.3f64, 0.0f64);
+        let path = (1..=n).map(move |i| {
+            a += turn * rnd();
+            b += turn * rnd();
+            let amp = 6e-5 * (1.0 - (i as f64 * 2e-4).cos()) * (1.0 + i as f64 / n as f64);
+            Opening {
+                normal: amp * a.cos() * 0.9 - offset,
+                shear1: amp * a.sin() * b.cos(),
+                shear2: amp * a.sin() * b.sin(),
+            }
+        });
+        let (work, st, o) = work_along(&law, 440.0, path);
+        let account = law.recoverable_energy(st.damage, &o) + st.dissipated;
+        assert!(st.damage > 0.9, "turn {turn}: D {}", st.damage);
+        assert!(
+            (account / work - 1.0).abs() < 1e-3,
+            "turn {turn}, offset {offset}: {account} against {work}"
+        );
+    }
+}
