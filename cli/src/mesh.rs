@@ -28,7 +28,7 @@ mod validation;
 pub use boxmesh::{BoxMethod, BoxSpec, box_mesh};
 pub use cases::{PAPER_CASES, PaperCase, paper_case};
 pub use facets::{BoundaryFace, FaceRef, Facets};
-pub use geometry::{cross, dot, tet_volume, triangle_area_normal};
+pub use geometry::{bounding_box, cross, dot, tet_volume, triangle_area_normal};
 pub use quality::{MeshStats, dihedral_angles, radius_ratio};
 pub(crate) use validation::{check_tet_volume, find_coincident};
 

@@ -174,14 +174,7 @@ struct Grid {
 impl Grid {
     fn new(tris: &[Triangle]) -> Grid {
         let reach = tris.iter().map(|t| t.reach).fold(0.0, f64::max);
-        let mut lo = [f64::INFINITY; 3];
-        let mut hi = [f64::NEG_INFINITY; 3];
-        for t in tris {
-            for a in 0..3 {
-                lo[a] = lo[a].min(t.centroid[a]);
-                hi[a] = hi[a].max(t.centroid[a]);
-            }
-        }
+        let (mut lo, mut hi) = crate::mesh::bounding_box(tris.iter().map(|t| &t.centroid));
         if tris.is_empty() {
             lo = [0.0; 3];
             hi = [0.0; 3];

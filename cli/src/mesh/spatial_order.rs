@@ -52,14 +52,7 @@ impl TetMesh {
 /// 63-bit Morton codes of points, quantised to 2^21 cells per axis of their
 /// bounding box.
 pub(crate) fn morton_codes(pts: &[[f64; 3]]) -> Vec<u64> {
-    let mut lo = [f64::INFINITY; 3];
-    let mut hi = [f64::NEG_INFINITY; 3];
-    for p in pts {
-        for a in 0..3 {
-            lo[a] = lo[a].min(p[a]);
-            hi[a] = hi[a].max(p[a]);
-        }
-    }
+    let (lo, hi) = super::bounding_box(pts);
     let span = (0..3).map(|a| hi[a] - lo[a]).fold(0.0, f64::max);
     let scale = if span > 0.0 {
         ((1u64 << 21) - 1) as f64 / span

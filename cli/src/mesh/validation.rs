@@ -88,14 +88,7 @@ pub(crate) fn check_tet_volume(t: usize, tet: [u32; 4], p: [[f64; 3]; 4]) -> Res
 
 /// Finds two nodes closer than `1e-10` times the bounding-box diagonal.
 pub(crate) fn find_coincident(nodes: &[[f64; 3]]) -> Option<(usize, usize)> {
-    let mut lo = [f64::INFINITY; 3];
-    let mut hi = [f64::NEG_INFINITY; 3];
-    for p in nodes {
-        for a in 0..3 {
-            lo[a] = lo[a].min(p[a]);
-            hi[a] = hi[a].max(p[a]);
-        }
-    }
+    let (lo, hi) = super::bounding_box(nodes);
     let diag = norm(sub(hi, lo));
     let tol = if diag > 0.0 { 1e-10 * diag } else { 0.0 };
     if tol == 0.0 {

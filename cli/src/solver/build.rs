@@ -149,14 +149,7 @@ pub struct Supports {
 /// that remove the rigid-body modes: the bottom node nearest the origin
 /// pinned in x and y, the one nearest (Lx, 0, 0) in y.
 pub fn supports(mesh: &CohesiveMesh) -> Result<Supports, Error> {
-    let mut lo = [f64::INFINITY; 3];
-    let mut hi = [f64::NEG_INFINITY; 3];
-    for p in &mesh.nodes {
-        for i in 0..3 {
-            lo[i] = lo[i].min(p[i]);
-            hi[i] = hi[i].max(p[i]);
-        }
-    }
+    let (lo, hi) = crate::mesh::bounding_box(&mesh.nodes);
     let size = [0, 1, 2].map(|i| hi[i] - lo[i]);
     let tol = 1e-9 * size.iter().fold(0.0f64, |a, b| a.max(*b));
     let mut flags = vec![0u8; mesh.nodes.len()];

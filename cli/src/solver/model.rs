@@ -336,14 +336,7 @@ impl<T: Real> Model<T> {
     /// that a crack crossing a face can open there. No other support (the
     /// drive leaves no rigid-body mode).
     pub fn drive_expansion(&mut self) {
-        let mut lo = [f64::INFINITY; 3];
-        let mut hi = [f64::NEG_INFINITY; 3];
-        for p in &self.x0 {
-            for d in 0..3 {
-                lo[d] = lo[d].min(p[d]);
-                hi[d] = hi[d].max(p[d]);
-            }
-        }
+        let (lo, hi) = crate::mesh::bounding_box(&self.x0);
         let tol = 1e-9 * (0..3).map(|d| hi[d] - lo[d]).fold(0.0, f64::max);
         self.set_expansion(Some(Expansion {
             centre: std::array::from_fn(|d| 0.5 * (lo[d] + hi[d])),
