@@ -297,6 +297,7 @@ impl<T: Real> Model<T> {
     /// Velocity of node `i` at the last full step (mm/s): the stored
     /// half-step velocity less `dt/2 f/m` on free components, the
     /// prescribed value on fixed and driven ones (see [`Model::kinetic`]).
+    #[inline]
     pub fn full_step_velocity(&self, i: usize, dt: f64) -> [f64; 3] {
         let (v, f, flag) = (self.v[i], self.force[i], self.bc[i]);
         std::array::from_fn(|d| {
