@@ -9,8 +9,8 @@
 use std::path::PathBuf;
 
 use crate::Error;
-use crate::scene::Scene;
-use crate::study::convergence::{ConvergenceStudy, Law, Model, Pair, STUDY_VELOCITY};
+use crate::scene::{InitialVelocity, Scene};
+use crate::study::convergence::{ConvergenceStudy, Law, Model, Pair, STUDY_INITIAL, STUDY_VELOCITY};
 use crate::study::insertion::InsertionStudy;
 use crate::study::mesh::MeshStudy;
 use crate::study::pareto::ParetoStudy;
@@ -69,6 +69,10 @@ pub struct CommonArgs {
     /// Top velocity v0 (mm/s); default: the scene's (the paper's 1 mm/s).
     #[arg(long)]
     pub v0: Option<f64>,
+    /// Initial velocity: `rest` (the paper's) or `linear` in z, the field of
+    /// the applied strain rate (no start-up stress wave); default: the scene's.
+    #[arg(long)]
+    pub initial: Option<InitialVelocity>,
     /// Stop each run at this strain at the latest; default: the scene's.
     #[arg(long)]
     pub end_strain: Option<f64>,
@@ -278,6 +282,9 @@ impl CommonArgs {
         if let Some(v) = self.v0 {
             base.loading.velocity = v;
         }
+        if let Some(i) = self.initial {
+            base.loading.initial = i;
+        }
         if let Some(e) = self.end_strain {
             base.loading.end_strain = e;
         }
@@ -364,8 +371,13 @@ pub fn plan(kind: &StudyKind) -> Result<Option<(Plan, PathBuf, Execute)>, Error>
         ),
         StudyKind::Convergence(a) => {
             let mut ensemble = a.common.ensemble()?;
-            if a.common.v0.is_none() && a.common.scene.is_none() {
-                ensemble.base.loading.velocity = STUDY_VELOCITY;
+            if a.common.scene.is_none() {
+                if a.common.v0.is_none() {
+                    ensemble.base.loading.velocity = STUDY_VELOCITY;
+                }
+                if a.common.initial.is_none() {
+                    ensemble.base.loading.initial = STUDY_INITIAL;
+                }
             }
             (
                 Plan::Convergence(ConvergenceStudy {
@@ -466,6 +478,7 @@ mod tests {
     fn convergence_defaults_and_command_round_trip_works() {
         let s = convergence(&["convergence"]);
         assert_eq!(s.ensemble.base.loading.velocity, STUDY_VELOCITY);
+        assert_eq!(s.ensemble.base.loading.initial, STUDY_INITIAL);
         assert_eq!((s.ensemble.realizations, s.fine_realizations), (5, 2));
         assert_eq!(
             (s.cases.as_slice(), s.fine_h.as_slice()),
@@ -483,6 +496,8 @@ mod tests {
             "convergence",
             "--v0",
             "50",
+            "--initial",
+            "rest",
             "--cases",
             "--h",
             "0.2",
@@ -494,6 +509,7 @@ mod tests {
         ]);
         assert_eq!((other.cases.len(), other.rate_cases.len()), (0, 0));
         assert_eq!(other.ensemble.base.loading.velocity, 50.0);
+        assert_eq!(other.ensemble.base.loading.initial, InitialVelocity::Rest);
         for study in [s, other] {
             let command = study.command();
             let words: Vec<&str> = command.split_whitespace().skip(2).collect();

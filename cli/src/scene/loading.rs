@@ -63,6 +63,26 @@ impl InitialVelocity {
     fn is_rest(&self) -> bool {
         *self == InitialVelocity::Rest
     }
+
+    /// The name in a scene file (`rest`, `linear`).
+    pub fn name(self) -> &'static str {
+        match self {
+            InitialVelocity::Rest => "rest",
+            InitialVelocity::Linear => "linear",
+        }
+    }
+}
+
+impl std::str::FromStr for InitialVelocity {
+    type Err = String;
+
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s {
+            "rest" => Ok(InitialVelocity::Rest),
+            "linear" => Ok(InitialVelocity::Linear),
+            _ => Err(format!("unknown initial velocity `{s}` (rest, linear)")),
+        }
+    }
 }
 
 /// The driven ends of the specimen (`loading.ends`).

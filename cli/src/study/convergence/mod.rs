@@ -23,7 +23,7 @@ mod table;
 use std::path::Path;
 
 pub use self::findings::{MODULUS_TARGET, STRENGTH_TARGET, spread};
-pub use self::plan::{ConvergenceStudy, Law, Mesh, Model, Pair, Planned, STUDY_VELOCITY};
+pub use self::plan::{ConvergenceStudy, Law, Mesh, Model, Pair, Planned, STUDY_INITIAL, STUDY_VELOCITY};
 pub use self::rate::{Outcome, RATE_TOLERANCE, RatePair, rate_pairs};
 pub use self::table::{Row, convergence_csv, facet_edge, rows, standard_error};
 use crate::Error;

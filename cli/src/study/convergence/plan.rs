@@ -10,12 +10,19 @@ use serde::{Deserialize, Serialize};
 
 use crate::Error;
 use crate::mesh::PAPER_CASES;
-use crate::scene::{FlawScene, InsertedLaw, Insertion, PenaltyModel, Scene, StrengthModel};
+use crate::scene::{FlawScene, InitialVelocity, InsertedLaw, Insertion, PenaltyModel, Scene, StrengthModel};
 use crate::study::spec::{Ensemble, RunSpec, tag};
 
 /// The study's top velocity v0 (mm/s) when neither `--v0` nor `--scene`
 /// sets one: the setting the speed-against-error study recommends.
 pub const STUDY_VELOCITY: f64 = 100.0;
+
+/// The study's initial velocity when neither `--initial` nor `--scene`
+/// sets one: the field of the uniform strain rate, so that no start-up
+/// wave runs through the specimen. From rest, v0 = 100 mm/s missed the
+/// 1 % bar of the rate check on two meshes (+1.5 % and +1.1 %, docs in
+/// studies/README.md); with this start every pair measured held it.
+pub const STUDY_INITIAL: InitialVelocity = InitialVelocity::Linear;
 
 /// Where the facet strengths come from.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -480,14 +487,16 @@ impl ConvergenceStudy {
     }
 }
 
-/// The rate check's loading: `v` throughout (no adaptive fast phase), the
-/// ramp and the end time stretched by the velocity ratio so that they
-/// end at the same strain as the twin's; the end strain and the
-/// post-peak stop are strains and fractions, so the slow run too stops
-/// once broken (`run/stop.rs`).
+/// The rate check's loading: `v` throughout (no adaptive fast phase),
+/// from rest as in the paper (the reference is the paper's loading, not
+/// the study's shortcut), the ramp and the end time stretched by the
+/// velocity ratio so that they end at the same strain as the twin's; the
+/// end strain and the post-peak stop are strains and fractions, so the
+/// slow run too stops once broken (`run/stop.rs`).
 fn at_velocity(s: &mut Scene, v: f64) {
     let stretch = (s.loading.velocity / v).abs();
     s.loading.velocity = v;
+    s.loading.initial = InitialVelocity::Rest;
     s.loading.ramp_time *= stretch;
     s.loading.end_time *= stretch;
     s.loading.fast_velocity = 0.0;
@@ -626,6 +635,18 @@ mod tests {
         assert_eq!(slow.loading.fast_velocity, 0.0);
         assert_eq!(slow.loading.end_strain, twin.loading.end_strain);
         assert_eq!(twin.loading, st3.ensemble.base.loading);
+        // The study's linear start stays on the twins; the slow run is the
+        // paper's loading, from rest.
+        let mut st5 = st.clone();
+        st5.ensemble.base.loading.initial = InitialVelocity::Linear;
+        let slow = st5.scene(&run("flaws-extrinsic", Mesh::Case(3), Some(1.0)));
+        let twin = st5.scene(&run("flaws-extrinsic", Mesh::Case(3), None));
+        assert_eq!(
+            (slow.loading.initial, twin.loading.initial),
+            (InitialVelocity::Rest, InitialVelocity::Linear)
+        );
+        slow.validate().unwrap();
+        twin.validate().unwrap();
     }
 
     #[test]

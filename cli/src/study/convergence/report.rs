@@ -10,7 +10,7 @@ use super::flaw_law::flaw_law;
 use super::plan::{ConvergenceStudy, Planned};
 use super::rate::{rate_pairs, rate_section};
 use super::table::{Row, standard_error};
-use crate::scene::Scene;
+use crate::scene::{InitialVelocity, Scene};
 use crate::study::record::Record;
 use crate::study::report::report_header;
 use crate::study::statistics::Moments;
@@ -50,7 +50,12 @@ impl ConvergenceStudy {
         if out_of_builtin(b) {
             cmd.push_str(" --scene SCENE.toml");
         }
-        let _ = write!(cmd, " --v0 {}", b.loading.velocity);
+        let _ = write!(
+            cmd,
+            " --v0 {} --initial {}",
+            b.loading.velocity,
+            b.loading.initial.name()
+        );
         if b.loading.end_strain != Scene::default().loading.end_strain {
             let _ = write!(cmd, " --end-strain {}", b.loading.end_strain);
         }
@@ -195,9 +200,13 @@ impl ConvergenceStudy {
         );
         let _ = writeln!(
             out,
-            "Scene: v0 = {} mm/s (ramp {} s), m0 = {}, m_a = {} (the `paper` model; `weakest-link` uses m_a = +m0), sigma_0 = {} MPa, A0 = {} mm^2, flaw model V0 = {} mm^3 and sigma_i/sigma_0 = {}, K1 = {} N/mm^3, G1c = {} N/mm, time step {:?} x {}, end strain {}; {} realization(s) on the Table 2 cases and {} on the fine meshes, seeds from {}.\n",
+            "Scene: v0 = {} mm/s (ramp {} s, initial velocity {}), m0 = {}, m_a = {} (the `paper` model; `weakest-link` uses m_a = +m0), sigma_0 = {} MPa, A0 = {} mm^2, flaw model V0 = {} mm^3 and sigma_i/sigma_0 = {}, K1 = {} N/mm^3, G1c = {} N/mm, time step {:?} x {}, end strain {}; {} realization(s) on the Table 2 cases and {} on the fine meshes, seeds from {}.\n",
             b.loading.velocity,
             b.loading.ramp_time,
+            match b.loading.initial {
+                InitialVelocity::Rest => "at rest",
+                InitialVelocity::Linear => "linear in z, no start-up wave",
+            },
             b.weibull.modulus,
             b.weibull.area_modulus,
             b.weibull.scale,
@@ -250,8 +259,10 @@ impl ConvergenceStudy {
         } else {
             let _ = writeln!(
                 out,
-                "Each run at v0 = {} mm/s (first seed, constant velocity, ramp and end time stretched to the same strains) against its twin at the study's v0 = {} mm/s; a difference is the twin's value over the slow run's, minus 1.\n",
-                self.rate_velocity, b.loading.velocity
+                "Each run at v0 = {} mm/s (first seed, constant velocity from rest as in the paper, ramp and end time stretched to the same strains) against its twin at the study's v0 = {} mm/s (initial velocity {}); a difference is the twin's value over the slow run's, minus 1.\n",
+                self.rate_velocity,
+                b.loading.velocity,
+                b.loading.initial.name()
             );
             out.push_str(&rate_section(
                 &rate_pairs(runs, records),
@@ -275,6 +286,7 @@ impl ConvergenceStudy {
 fn out_of_builtin(b: &Scene) -> bool {
     let mut builtin = Scene::default();
     builtin.loading.velocity = b.loading.velocity;
+    builtin.loading.initial = b.loading.initial;
     builtin.loading.end_strain = b.loading.end_strain;
     builtin.output.vtu = b.output.vtu;
     builtin.threads = b.threads;
