@@ -23,6 +23,7 @@ module hfdem
   integer(c_int32_t), parameter, public :: HFDEM_N_PROPS = 8
   integer(c_int32_t), parameter, public :: HFDEM_N_STATEV = 3
   integer(c_int32_t), parameter, public :: HFDEM_N_COMP = 3
+  integer(c_int32_t), parameter, public :: HFDEM_N_WEIBULL = 4
 
   !> A validated law in double precision (plain data, nothing to free).
   type, bind(c), public :: hfdem_law_f64
@@ -80,6 +81,7 @@ module hfdem
 
   public :: hfdem_nstatev, hfdem_nprops, hfdem_law_init_f64, hfdem_law_init_f32
   public :: hfdem_integrate_f64, hfdem_integrate_f32, hfdem_strength_limit_f64
+  public :: hfdem_stable_step_f64, hfdem_stable_step_f32, hfdem_facet_strengths
   public :: hfdem_version, hfdem_message, hfdem_error_text
 
   interface
@@ -132,6 +134,42 @@ module hfdem
       import :: hfdem_law_f64, c_double
       type(hfdem_law_f64), intent(in) :: law
       real(c_double) :: s
+    end function
+
+    !> Critical step (s) of a point of damage d between lumped areal
+    !> masses m1, m2 (t/mm^2): 2 sqrt(m1 m2 / ((m1 + m2) k)), k = max(K1,
+    !> (1 - d) K2); NaN for an invalid law, mass or damage.
+    function hfdem_stable_step_f64(law, damage, m1, m2) bind(c, name='hfdem_stable_step_f64') result(dt)
+      import :: hfdem_law_f64, c_double
+      type(hfdem_law_f64), intent(in) :: law
+      real(c_double), value :: damage, m1, m2
+      real(c_double) :: dt
+    end function
+
+    function hfdem_stable_step_f32(law, damage, m1, m2) bind(c, name='hfdem_stable_step_f32') result(dt)
+      import :: hfdem_law_f32, c_float
+      type(hfdem_law_f32), intent(in) :: law
+      real(c_float), value :: damage, m1, m2
+      real(c_float) :: dt
+    end function
+
+    !> Eq. (8) strengths (MPa) of the n facets numbered first, first + 1,
+    !> ... (hfdem numbers its cohesive elements from 0) with areas area(1:n)
+    !> (mm^2), params = (m0, sigma_0, A0, m_a), nparams = HFDEM_N_WEIBULL:
+    !> what hfdem run assigns for scene seed `seed`. On failure returns
+    !> HFDEM_FAILED, strength untouched, the message naming the field.
+    function hfdem_facet_strengths(params, nparams, seed, first, area, n, strength, msg, msg_len) &
+        bind(c, name='hfdem_facet_strengths') result(status)
+      import :: c_double, c_int32_t, c_int64_t, c_size_t, c_char
+      real(c_double), intent(in) :: params(*)
+      integer(c_int32_t), value :: nparams
+      integer(c_int64_t), value :: seed, first
+      real(c_double), intent(in) :: area(*)
+      integer(c_size_t), value :: n
+      real(c_double), intent(inout) :: strength(*)
+      character(kind=c_char), intent(inout) :: msg(*)
+      integer(c_size_t), value :: msg_len
+      integer(c_int32_t) :: status
     end function
 
     !> Eqs. (1)-(6) over a block of double-precision points.

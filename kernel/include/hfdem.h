@@ -31,6 +31,10 @@
 // Number of state variables per point.
 #define HFDEM_NSTATEV 3
 
+// Number of Eq. (8) parameters of [`hfdem_facet_strengths`]: m0,
+// sigma_0 (MPa), A0 (mm^2), m_a.
+#define HFDEM_NWEIBULL 4
+
 // Number of opening (and traction) components per point: normal, shear 1,
 // shear 2.
 #define HFDEM_NCOMP 3
@@ -275,6 +279,24 @@ double hfdem_strength_limit_f64(const struct HfdemLawF64 *law);
 // `law` must be null or valid for reading one `HfdemLawF32`.
 float hfdem_strength_limit_f32(const struct HfdemLawF32 *law);
 
+// Critical central-difference step (s) of a cohesive point of damage
+// `damage` between lumped areal masses `m1`, `m2` (t/mm^2: a node's
+// lumped mass over the facet area it carries):
+// `2 sqrt(m1 m2 / ((m1 + m2) k))` with `k = max(K1, (1 - D) K2)` (see
+// `CohesiveLaw::stable_step`, docs/theory.md#eq-9-stable-time-step). NaN
+// if `law` is null or invalid, a mass is not finite and positive or
+// `damage` is outside [0, 1].
+//
+// # Safety
+// `law` must be null or valid for reading one `HfdemLawF64`.
+double hfdem_stable_step_f64(const struct HfdemLawF64 *law, double damage, double m1, double m2);
+
+// Single-precision twin of [`hfdem_stable_step_f64`].
+//
+// # Safety
+// `law` must be null or valid for reading one `HfdemLawF32`.
+float hfdem_stable_step_f32(const struct HfdemLawF32 *law, float damage, float m1, float m2);
+
 // Eqs. (1)-(6) over a block of points: point `p` goes from `state_old`
 // to `state_new` under `opening` with facet strength `strength`, exactly
 // as `CohesiveLaw::update` (bit for bit the same as the Rust
@@ -306,6 +328,41 @@ int32_t hfdem_integrate_f64(const struct HfdemLawF64 *law,
 int32_t hfdem_integrate_f32(const struct HfdemLawF32 *law,
                             const struct HfdemBlockF32 *block,
                             struct HfdemReport *report);
+
+// Eq. (8) strengths (MPa) of `n` facets numbered `first`, `first + 1`,
+// ...: `strength[i]` is facet `first + i`'s, drawn by inverse transform
+// from `u64` number `first + i` of the ChaCha12 stream of `seed`, for
+// its area `area[i]` (mm^2), with `params` = (m0, sigma_0 in MPa, A0 in
+// mm^2, m_a) ([`HFDEM_NWEIBULL`] values; Table 1: 11, 440, 0.013, -11).
+// Bit for bit what `hfdem run` assigns to its cohesive element
+// `first + i` with scene seed `seed` (and what the Rust
+// `Weibull::facet_strengths` gives): a host that numbers its facets
+// and computes their reference areas as hfdem does gets hfdem's
+// strengths, in any chunks and on any thread.
+//
+// Returns [`HFDEM_OK`], or [`HFDEM_FAILED`] with `strength` untouched
+// if a pointer is null or misaligned, `nparams` is wrong, a parameter
+// is rejected (the message names it) or an area is not finite and
+// positive or gives no representable strength (the message names the
+// first such index `i`). `n = 0` is [`HFDEM_OK`] and reads no array.
+// When `msg` is not null and `msg_len > 0`, a NUL-terminated message
+// (empty on success) is written into `msg[0..msg_len]`, truncated to
+// fit.
+//
+// # Safety
+// `params` must be null or readable for `nparams` doubles; `area` must
+// be null or readable for `n` doubles and `strength` null or writable
+// for `n` doubles, the two not overlapping; `msg` must be null or valid
+// for writing `msg_len` bytes.
+int32_t hfdem_facet_strengths(const double *params,
+                              int32_t nparams,
+                              uint64_t seed,
+                              uint64_t first,
+                              const double *area,
+                              size_t n,
+                              double *strength,
+                              char *msg,
+                              size_t msg_len);
 
 #ifdef __cplusplus
 }  // extern "C"

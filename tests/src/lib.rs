@@ -2,5 +2,6 @@
 //! fuzz targets in `fuzz/` (so that the corpus replay on stable checks the
 //! same invariants as the fuzzer).
 
+pub mod c_program;
 pub mod field;
 pub mod invariants;

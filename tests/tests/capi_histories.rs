@@ -21,8 +21,9 @@
 //! in-place state) and the Fortran VUMAT driver of `kernel/fortran/`. The
 //! C program's f32 run equals the Rust f32 `integrate_block`.
 
-use std::path::{Path, PathBuf};
-use std::process::Command;
+use std::path::PathBuf;
+
+use hfdem_tests::c_program::compile_and_run;
 
 use hfdem_kernel::{
     BlockInput, BlockOutput, CohesiveLaw, CohesiveState, LawParams, Opening, Real, Softening, Traction,
@@ -180,61 +181,6 @@ fn row_bits<T: Real>(r: &Row<T>, to_bits: fn(T) -> u64) -> [u64; 6] {
     .map(to_bits)
 }
 
-/// Directory holding `libhfdem_capi.a`: cargo builds the staticlib of the
-/// `hfdem-capi` dev-dependency next to this test binary (target/*/deps).
-fn staticlib() -> PathBuf {
-    let exe = std::env::current_exe().unwrap();
-    let deps = exe.parent().unwrap();
-    for dir in [deps, deps.parent().unwrap()] {
-        let lib = dir.join("libhfdem_capi.a");
-        if lib.exists() {
-            return lib;
-        }
-    }
-    panic!(
-        "libhfdem_capi.a not found next to {}: build it with `cargo build -p hfdem-capi`",
-        exe.display()
-    );
-}
-
-fn compile_and_run_c(reference: &Path) -> String {
-    let out_dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("capi_c");
-    std::fs::create_dir_all(&out_dir).unwrap();
-    let exe = out_dir.join("capi_histories");
-    let cc = std::env::var("CC").unwrap_or_else(|_| "cc".into());
-    let status = Command::new(&cc)
-        .args([
-            "-std=c99",
-            "-Wall",
-            "-Wextra",
-            "-Werror",
-            "-O2",
-            "-ffp-contract=off",
-            "-I",
-        ])
-        .arg(root().join("../kernel/include"))
-        .arg(root().join("c/capi_histories.c"))
-        .arg(staticlib())
-        .args(["-lpthread", "-ldl", "-lm", "-o"])
-        .arg(&exe)
-        .status()
-        .unwrap_or_else(|e| panic!("cannot run the C compiler `{cc}`: {e}"));
-    assert!(status.success(), "C compilation failed");
-    let run = Command::new(&exe).arg(reference).output().unwrap();
-    let stdout = String::from_utf8(run.stdout).unwrap();
-    assert!(
-        run.status.success(),
-        "C program failed:\n{}\n{}",
-        String::from_utf8_lossy(&run.stderr),
-        stdout
-            .lines()
-            .filter(|l| l.contains("FAIL"))
-            .collect::<Vec<_>>()
-            .join("\n")
-    );
-    stdout
-}
-
 #[test]
 fn rust_matches_reference_file_works() {
     let rows = rust_histories::<f64>();
@@ -260,7 +206,8 @@ fn rust_matches_reference_file_works() {
 #[test]
 fn c_program_matches_rust_bitwise_works() {
     let reference = root().join("reference/capi_histories.tsv");
-    let out = compile_and_run_c(&reference);
+    let out_dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("capi_c");
+    let out = compile_and_run("capi_histories", &out_dir, &[&reference]);
     let checks: Vec<&str> = out.lines().filter(|l| l.starts_with("check ")).collect();
     assert!(checks.len() >= 12, "C status checks did not run:\n{out}");
     assert!(

@@ -166,6 +166,48 @@ pub unsafe extern "C" fn hfdem_strength_limit_f32(law: *const HfdemLawF32) -> f3
     }
 }
 
+/// Critical central-difference step (s) of a cohesive point of damage
+/// `damage` between lumped areal masses `m1`, `m2` (t/mm^2: a node's
+/// lumped mass over the facet area it carries):
+/// `2 sqrt(m1 m2 / ((m1 + m2) k))` with `k = max(K1, (1 - D) K2)` (see
+/// `CohesiveLaw::stable_step`, docs/theory.md#eq-9-stable-time-step). NaN
+/// if `law` is null or invalid, a mass is not finite and positive or
+/// `damage` is outside [0, 1].
+///
+/// # Safety
+/// `law` must be null or valid for reading one `HfdemLawF64`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn hfdem_stable_step_f64(
+    law: *const HfdemLawF64,
+    damage: f64,
+    m1: f64,
+    m2: f64,
+) -> f64 {
+    // SAFETY: the caller guarantees `law` is null or readable.
+    match unsafe { load_law(law, |l| (l.props, l.tag)) } {
+        Ok(law) => law.stable_step(damage, m1, m2).unwrap_or(f64::NAN),
+        Err(_) => f64::NAN,
+    }
+}
+
+/// Single-precision twin of [`hfdem_stable_step_f64`].
+///
+/// # Safety
+/// `law` must be null or valid for reading one `HfdemLawF32`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn hfdem_stable_step_f32(
+    law: *const HfdemLawF32,
+    damage: f32,
+    m1: f32,
+    m2: f32,
+) -> f32 {
+    // SAFETY: the caller guarantees `law` is null or readable.
+    match unsafe { load_law(law, |l| (l.props, l.tag)) } {
+        Ok(law) => law.stable_step(damage, m1, m2).unwrap_or(f32::NAN),
+        Err(_) => f32::NAN,
+    }
+}
+
 /// Eqs. (1)-(6) over a block of points: point `p` goes from `state_old`
 /// to `state_new` under `opening` with facet strength `strength`, exactly
 /// as `CohesiveLaw::update` (bit for bit the same as the Rust

@@ -78,7 +78,6 @@ unsafe fn prepare<L: Copy, B: Copy, T: Real>(
 /// `view` passed [`View::check`] and the caller's arrays satisfy the
 /// contract of [`hfdem_integrate_f64`].
 unsafe fn run<T: Real>(law: &CohesiveLaw<T>, view: &View<T>, report: &mut HfdemReport) {
-    let params = law.params();
     // Counted in a local, so that the writes through the caller's raw
     // pointers cannot force it through memory on every point.
     let mut local = *report;
@@ -116,9 +115,7 @@ unsafe fn run<T: Real>(law: &CohesiveLaw<T>, view: &View<T>, report: &mut HfdemR
                 view.dissipated.set(p, 0, new.dissipated);
             }
             if !view.dt_factor.data.is_null() {
-                let shear = (T::ONE - new.damage) * params.shear_stiffness;
-                // `shear` first: a NaN damage falls back to K1.
-                let k_max = shear.max(params.normal_stiffness);
+                let k_max = law.stiffness_bound(new.damage);
                 view.dt_factor.set(p, 0, T::ONE / k_max.sqrt());
             }
             match up.status {

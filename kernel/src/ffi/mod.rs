@@ -38,7 +38,7 @@
 //! functions (`entry_points`), and behind them the property checks
 //! (`props`), the error message writer (`message`), the checked strided
 //! arrays of a block (`strided`) and the integration of a block
-//! (`integrate`).
+//! (`integrate`); the Eq. (8) strengths of facets (`strengths`).
 #![allow(unsafe_code)]
 
 mod c_types;
@@ -46,6 +46,7 @@ mod entry_points;
 mod integrate;
 mod message;
 mod props;
+mod strengths;
 mod strided;
 
 pub use c_types::{
@@ -54,8 +55,10 @@ pub use c_types::{
 };
 pub use entry_points::{
     hfdem_error_message, hfdem_integrate_f32, hfdem_integrate_f64, hfdem_law_init_f32, hfdem_law_init_f64,
-    hfdem_nprops, hfdem_nstatev, hfdem_strength_limit_f32, hfdem_strength_limit_f64, hfdem_version,
+    hfdem_nprops, hfdem_nstatev, hfdem_stable_step_f32, hfdem_stable_step_f64, hfdem_strength_limit_f32,
+    hfdem_strength_limit_f64, hfdem_version,
 };
+pub use strengths::hfdem_facet_strengths;
 
 /// Status: the call failed; nothing was written except the error message.
 pub const HFDEM_FAILED: i32 = -1;
@@ -70,6 +73,9 @@ pub const HFDEM_OK: i32 = 1;
 pub const HFDEM_NPROPS: i32 = 8;
 /// Number of state variables per point.
 pub const HFDEM_NSTATEV: i32 = 3;
+/// Number of Eq. (8) parameters of [`hfdem_facet_strengths`]: m0,
+/// sigma_0 (MPa), A0 (mm^2), m_a.
+pub const HFDEM_NWEIBULL: i32 = 4;
 /// Number of opening (and traction) components per point: normal, shear 1,
 /// shear 2.
 pub const HFDEM_NCOMP: i32 = 3;

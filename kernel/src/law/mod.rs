@@ -18,13 +18,15 @@
 //! derived constants (`construction`), the mixed-mode onset and final
 //! openings of Eqs. (3)-(5) (`mixed_mode`), the damage of Eq. (2) and its
 //! softening envelope (`softening`), the point update of Eqs. (1)-(6)
-//! (`update`) and the energies (`energy`).
+//! (`update`), the energies (`energy`) and the stable step a point allows
+//! (`stable_step`).
 
 mod construction;
 mod energy;
 mod mixed_mode;
 mod params;
 mod softening;
+mod stable_step;
 mod state;
 mod update;
 
