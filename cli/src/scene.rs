@@ -27,7 +27,9 @@ mod weibull;
 
 use serde::{Deserialize, Serialize};
 
-pub use cohesive::{CohesiveScene, InsertedLaw, Insertion, Integration, PenaltyModel, SofteningScene};
+pub use cohesive::{
+    CohesiveScene, InsertedLaw, Insertion, Integration, MixedModeScene, PenaltyModel, SofteningScene,
+};
 pub use flaws::{FlawScene, StrengthModel};
 pub use loading::{Ends, InitialVelocity, Loading};
 pub use material::Material;

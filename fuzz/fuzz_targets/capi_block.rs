@@ -29,7 +29,7 @@ use hfdem_capi::{
     HfdemLawF32, HfdemLawF64, HfdemOutF32, HfdemOutF64, HfdemOutI32, HfdemReport, hfdem_integrate_f32,
     hfdem_integrate_f64, hfdem_law_init_f32, hfdem_law_init_f64,
 };
-use hfdem_kernel::{CohesiveLaw, CohesiveState, LawParams, Opening, PointStatus, Real, Softening};
+use hfdem_kernel::{CohesiveLaw, CohesiveState, LawParams, MixedMode, Opening, PointStatus, Real, Softening};
 
 #[cfg(not(test))]
 libfuzzer_sys::fuzz_target!(|data: &[u8]| check(data));
@@ -274,20 +274,30 @@ fn run<T: Prec>(b: &mut Bytes<'_>) {
         150..=239 => 1.0 + f64::from(b.u8()) / 32.0,
         _ => b.around(1.0),
     });
+    // Law options: 0 and 1 the power law (as before), 2 and 3
+    // Benzeggagh-Kenane (drawn from the top of the byte range, so that
+    // the earlier corpus keeps its meaning but for inputs past 250).
     props[7] = T::from_f64(match b.u8() {
         0..=179 => 0.0,
         180..=249 => 1.0,
+        250 | 251 => 2.0,
+        252 => 3.0,
         _ => b.around(1.0),
     });
     let nprops = if b.u8() < 240 { 8 } else { i32::from(b.u8() as i8) };
     let expected_law = {
         let flag = props[7];
-        let softening = if flag == T::ZERO {
-            Some(Softening::Linear)
+        let two = T::ONE + T::ONE;
+        let (softening, mixed_mode) = if flag == T::ZERO {
+            (Some(Softening::Linear), MixedMode::PowerLaw)
         } else if flag == T::ONE {
-            Some(Softening::PrintedEq2)
+            (Some(Softening::PrintedEq2), MixedMode::PowerLaw)
+        } else if flag == two {
+            (Some(Softening::Linear), MixedMode::BenzeggaghKenane)
+        } else if flag == two + T::ONE {
+            (Some(Softening::PrintedEq2), MixedMode::BenzeggaghKenane)
         } else {
-            None
+            (None, MixedMode::PowerLaw)
         };
         let params = LawParams {
             normal_stiffness: props[0],
@@ -297,6 +307,7 @@ fn run<T: Prec>(b: &mut Bytes<'_>) {
             normal_toughness: props[4],
             shear_toughness: props[5],
             exponent: props[6],
+            mixed_mode,
         };
         softening
             .and_then(|s| CohesiveLaw::new(params, s).ok())

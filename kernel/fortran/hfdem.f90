@@ -7,7 +7,9 @@
 !> host and the Rust kernel except the two string helpers.
 !>
 !> Properties (props(1:8)): K1, K2 (N/mm^3), sigma_0, tau_0 (MPa), G1c,
-!> G_shear_c (N/mm), gamma (>= 1), softening flag (0 linear, 1 printed Eq. 2).
+!> G_shear_c (N/mm), exponent (gamma >= 1 of the Eq. 5 power law, or eta > 0 of
+!> Benzeggagh-Kenane), law options (0 linear softening and power law, 1 printed
+!> Eq. 2 and power law, 2 linear and Benzeggagh-Kenane, 3 printed Eq. 2 and BK).
 !> State per point (3): delta_max (mm), D, dissipated energy (N/mm).
 !> (Fortran names are case-insensitive, so the counts are HFDEM_N_PROPS,
 !> HFDEM_N_STATEV, HFDEM_N_COMP here and the functions keep the C names.)

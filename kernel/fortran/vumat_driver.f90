@@ -128,6 +128,43 @@ contains
                               .and. report%first_rejected == 1)
     call expect('damaged', st(2, 1) > 0.0d0 .and. st(2, 1) < 1.0d0 .and. tr(1, 1) < 440.0d0)
     call expect('rejected_kept', all(st(:, 2) == 0.0d0) .and. all(tr(:, 2) == 0.0d0))
+    call bk_check()
+  end subroutine
+
+  !> Benzeggagh-Kenane (law options 2) on MOOSE's bilinear_mixed_energy
+  !> test: penalty 100, G1c = 1, G_shear_c = 2, strengths 1, eta = 2, the
+  !> normal and shear openings 3t to t = 2 in ten steps; MOOSE's gold
+  !> dissipated energy is 1.25 (docs/theory.md#mixed-mode-criteria).
+  subroutine bk_check()
+    type(hfdem_law_f64) :: law
+    type(hfdem_block) :: block
+    type(hfdem_report) :: report
+    character(kind=c_char) :: msg(160)
+    real(c_double), parameter :: moose(8) = [100.0d0, 100.0d0, 1.0d0, 1.0d0, 1.0d0, 2.0d0, 2.0d0, 2.0d0]
+    real(c_double), target :: s(1), op(3)
+    real(c_double), target, volatile :: st(3), tr(3)
+    integer(c_int32_t) :: status
+    integer :: i
+    logical :: ok
+    status = hfdem_law_init_f64(law, moose, 8_c_int32_t, msg, int(size(msg), c_size_t))
+    call expect('bk_init', status == HFDEM_OK)
+    s = 1.0d0
+    st = 0.0d0
+    block%nblock = 1
+    block%strength = hfdem_array(c_loc(s), 1_c_size_t, 0_c_size_t)
+    block%opening = hfdem_array(c_loc(op), 3_c_size_t, 1_c_size_t)
+    block%state_old = hfdem_array(c_loc(st), 3_c_size_t, 1_c_size_t)
+    block%state_new = hfdem_array(c_loc(st), 3_c_size_t, 1_c_size_t)
+    block%traction = hfdem_array(c_loc(tr), 3_c_size_t, 1_c_size_t)
+    ok = .true.
+    do i = 1, 10
+      op = [0.6d0 * i, 0.6d0 * i, 0.0d0]
+      status = hfdem_integrate_f64(law, block, report)
+      if (status /= HFDEM_OK) ok = .false.
+    end do
+    call expect('bk_integrated', ok)
+    call expect('bk_failed', st(2) == 1.0d0)
+    call expect('bk_moose_energy', abs(st(3) - 1.25d0) <= 1.0d-12 * 1.25d0)
   end subroutine
 
   !> The reference histories through the VUMAT interface.

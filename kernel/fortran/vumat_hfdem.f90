@@ -7,7 +7,7 @@
 !>
 !> Material definition:
 !>   *USER MATERIAL, CONSTANTS=9
-!>   K1, K2, sigma_0, tau_0, G1c, G_shear_c, gamma, softening flag,
+!>   K1, K2, sigma_0, tau_0, G1c, G_shear_c, exponent, law options,
 !>   T0
 !>   *DEPVAR, DELETE=8
 !>   8

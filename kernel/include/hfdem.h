@@ -239,7 +239,7 @@ const char *hfdem_error_message(int32_t error);
 
 // Fills `law` from the flat property array `props` (`nprops` must be
 // [`HFDEM_NPROPS`]), validating it as `CohesiveLaw::new` does (all values
-// finite and positive, gamma >= 1, no snap-back, softening flag 0 or 1).
+// finite and positive, gamma >= 1 or eta > 0, no snap-back, law options 0-3).
 //
 // Returns [`HFDEM_OK`], or [`HFDEM_FAILED`] with `law` untouched if `law`
 // or `props` is null, `nprops` is wrong or a property is rejected. When

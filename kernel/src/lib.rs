@@ -4,7 +4,8 @@
 //! - [`CohesiveLaw`]: the traction-separation law of Eqs. (1)-(6) of the
 //!   paper (Zhou et al., Modelling 4(1) 2023), energy-consistent linear
 //!   softening by default, mixed-mode onset (Eqs. 3-4) and Camanho-Davila
-//!   energy criterion (Eq. 5).
+//!   energy criterion (Eq. 5), or the Benzeggagh-Kenane criterion
+//!   ([`MixedMode`]).
 //! - [`ExtrinsicLaw`]: the extrinsic law of docs/theory.md#extrinsic-law
 //!   for facets inserted when their traction reaches their strength:
 //!   no elastic branch, Camacho-Ortiz effective opening, power-law mixed
@@ -51,7 +52,7 @@ pub use block::{
 pub use extrinsic::ExtrinsicLaw;
 pub use law::{
     CohesiveLaw, CohesiveState, LawError, LawParams, MIN_MODE_RATIO, MIN_SOFTENING, MIN_STRENGTH_FRACTION,
-    Opening, PointStatus, Softening, Traction, Update,
+    MixedMode, Opening, PointStatus, Softening, Traction, Update,
 };
 pub use real::Real;
 pub use strength::{StrengthError, Weibull, WeibullParams};

@@ -9,9 +9,9 @@
 //! infinities, subnormals, huge values) to probe the validation.
 
 use hfdem_kernel::{
-    BlockInput, BlockOutput, CohesiveLaw, CohesiveState, ExtrinsicLaw, LawParams, MIN_STRENGTH_FRACTION,
-    Opening, PointStatus, Softening, StrengthError, Traction, Weibull, WeibullParams, integrate_block,
-    integrate_block_scaled,
+    BlockInput, BlockOutput, CohesiveLaw, CohesiveState, ExtrinsicLaw, LawError, LawParams,
+    MIN_STRENGTH_FRACTION, MixedMode, Opening, PointStatus, Softening, StrengthError, Traction, Weibull,
+    WeibullParams, integrate_block, integrate_block_scaled,
 };
 
 /// Largest history length decoded from one input.
@@ -99,11 +99,29 @@ pub fn law_params(b: &mut Bytes<'_>) -> (LawParams<f64>, Softening) {
         } else {
             1.0 + 2.0 * (f64::from(b.u8()) / 255.0)
         },
+        mixed_mode: MixedMode::PowerLaw,
     };
-    let softening = if b.u8() & 1 == 0 {
+    // The options byte: bit 0 the softening; bits 1 and 2 both set (one
+    // input in four) Benzeggagh-Kenane, with the mapped exponent moved
+    // from [1, 3] to eta in (0, 3] (a raw exponent kept as it is).
+    let options = b.u8();
+    let softening = if options & 1 == 0 {
         Softening::Linear
     } else {
         Softening::PrintedEq2
+    };
+    let params = if options & 6 == 6 {
+        LawParams {
+            exponent: if raw(6) {
+                params.exponent
+            } else {
+                1.5 * params.exponent - 1.5 + 3.0 / 256.0
+            },
+            mixed_mode: MixedMode::BenzeggaghKenane,
+            ..params
+        }
+    } else {
+        params
     };
     (params, softening)
 }
@@ -268,6 +286,14 @@ pub fn extrinsic_max_toughness(p: &LawParams<f64>) -> f64 {
 pub fn extrinsic_law(data: &[u8]) {
     let mut b = Bytes::new(data);
     let (params, _) = law_params(&mut b);
+    if params.mixed_mode == MixedMode::BenzeggaghKenane {
+        // The extrinsic law has the power law only and says so.
+        let refused = ExtrinsicLaw::new(params).err();
+        let intrinsic = CohesiveLaw::new(params, Softening::Linear).err();
+        let want = intrinsic.unwrap_or(LawError::MixedMode);
+        assert_eq!(refused, Some(want), "Benzeggagh-Kenane in the extrinsic law");
+        return;
+    }
     let Ok(law) = ExtrinsicLaw::new(params) else {
         return;
     };

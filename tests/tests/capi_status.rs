@@ -155,12 +155,22 @@ fn rejected_properties_fail() {
         props[6] = gamma;
         assert!(init(&props, 8).2.contains("exponent"));
     }
-    for flag in [f64::NAN, 0.5, 2.0, -1.0] {
+    for flag in [f64::NAN, 0.5, 4.0, -1.0] {
         let mut props = PROPS;
         props[7] = flag;
         let (status, _, msg) = init(&props, 8);
         assert_eq!(status, HFDEM_FAILED);
-        assert!(msg.contains("softening flag"), "{msg}");
+        assert!(msg.contains("law options"), "{msg}");
+    }
+    // Benzeggagh-Kenane (options 2 and 3) takes an eta in (0, 1) that the
+    // power law refuses; not 0.
+    for flag in [2.0, 3.0] {
+        let mut props = PROPS;
+        props[7] = flag;
+        props[6] = 0.5;
+        assert_eq!(init(&props, 8).0, HFDEM_OK, "options {flag}");
+        props[6] = 0.0;
+        assert!(init(&props, 8).2.contains("exponent"), "options {flag}");
     }
     // Snap-back: a strength so high that delta_c < delta_0.
     let mut props = PROPS;

@@ -18,7 +18,7 @@
 //! normal traction in compression is the contact K1 d_n, and on the
 //! envelope (d_eff = d_max) the effective traction is s (1 - D).
 
-use hfdem_kernel::{CohesiveState, ExtrinsicLaw, LawParams, Opening, PointStatus, Traction};
+use hfdem_kernel::{CohesiveState, ExtrinsicLaw, LawParams, MixedMode, Opening, PointStatus, Traction};
 use hfdem_tests::invariants::extrinsic_max_toughness;
 use proptest::prelude::*;
 
@@ -37,6 +37,7 @@ fn law_strategy() -> impl Strategy<Value = (Option<ExtrinsicLaw<f64>>, f64)> {
                 normal_toughness: g1,
                 shear_toughness: gs,
                 exponent: gamma,
+                mixed_mode: MixedMode::PowerLaw,
             };
             (ExtrinsicLaw::new(params).ok(), fraction * s0)
         })

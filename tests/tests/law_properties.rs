@@ -3,7 +3,9 @@
 //!
 //! Setup: laws with K1 in [1e6, 1e8] N/mm^3, K2/K1 in [0.3, 3], sigma_0 in
 //! [100, 1000] MPa, tau_0/sigma_0 in [0.5, 2], toughnesses chosen so that
-//! delta_c/delta_0 lies in [2, 60] in both modes, gamma in [1, 3]; facet
+//! delta_c/delta_0 lies in [2, 60] in both modes, one law in two with the
+//! power law of Eq. (5) (gamma in [1, 3]) and the other with
+//! Benzeggagh-Kenane (eta in [0.2, 3]); facet
 //! strengths in [0.2, 0.8] x the law's limit (up to 1 x under proportional
 //! loading); histories through random
 //! waypoints (including closing, delta_1 < 0) in 10^4 small increments.
@@ -14,7 +16,8 @@
 //! increments, and its error falls at least fivefold from 10^4 to 10^5
 //! increments (unless already below 1e-6, where second-order and
 //! round-off terms of the test's own integral are of its size); under proportional loading the
-//! dissipated energy equals the Eq. (5) toughness G1 + Gs at any step.
+//! dissipated energy equals the toughness G1 + Gs at any step, and G1, Gs
+//! satisfy the law's criterion (Eq. 5 or Benzeggagh-Kenane) to 1e-9.
 //!
 //! Why the balance converges rather than holds exactly: the kernel
 //! dissipates the radial part of the damage growth exactly, but the part
@@ -25,18 +28,20 @@
 //! and back to zero) errs by 1.6e-3 at 10^4 increments, 1.6e-4 at 10^5
 //! and 1.6e-5 at 10^6, while the work integral itself is converged.
 
-use hfdem_kernel::{CohesiveLaw, CohesiveState, LawParams, Opening, Softening, Traction};
+use hfdem_kernel::{CohesiveLaw, CohesiveState, LawParams, MixedMode, Opening, Softening, Traction};
 use proptest::prelude::*;
 use proptest::test_runner::TestCaseError;
 
-/// Random valid laws and a facet strength of `fraction` x the law's limit.
+/// Random valid laws and a facet strength of `fraction` x the law's limit:
+/// the power law of Eq. (5) (gamma in [1, 3]) or, one law in two,
+/// Benzeggagh-Kenane (eta in [0.2, 3]).
 fn law_strategy(fraction: core::ops::Range<f64>) -> impl Strategy<Value = (CohesiveLaw<f64>, f64)> {
     (
         (6.0f64..8.0, 0.3f64..3.0, 100.0f64..1000.0, 0.5f64..2.0),
-        (2.0f64..60.0, 2.0f64..60.0, 1.0f64..3.0, fraction),
+        (2.0f64..60.0, 2.0f64..60.0, 1.0f64..3.0, fraction, any::<bool>()),
     )
         .prop_map(
-            |((k1_exp, k_ratio, s0, t_ratio), (r1, rs, gamma, strength_fraction))| {
+            |((k1_exp, k_ratio, s0, t_ratio), (r1, rs, gamma, strength_fraction, bk))| {
                 let k1 = 10f64.powf(k1_exp);
                 let k2 = k1 * k_ratio;
                 let t0 = s0 * t_ratio;
@@ -48,7 +53,12 @@ fn law_strategy(fraction: core::ops::Range<f64>) -> impl Strategy<Value = (Cohes
                     shear_strength: t0,
                     normal_toughness: r1 * s0 * s0 / (2.0 * k1),
                     shear_toughness: rs * t0 * t0 / (2.0 * k2),
-                    exponent: gamma,
+                    exponent: if bk { 0.2 + 1.4 * (gamma - 1.0) } else { gamma },
+                    mixed_mode: if bk {
+                        MixedMode::BenzeggaghKenane
+                    } else {
+                        MixedMode::PowerLaw
+                    },
                 };
                 let law = CohesiveLaw::new(params, Softening::Linear).expect("valid by construction");
                 let strength = law.strength_limit() * strength_fraction;
@@ -179,12 +189,22 @@ proptest! {
         let toughness = law.mixed_toughness(s, &dir);
         prop_assert!((state.dissipated - toughness).abs() <= 1e-9 * toughness,
             "dissipated {} vs toughness {}", state.dissipated, toughness);
-        // Eq. (5) holds for the toughness split into its modes (Eq. 6).
+        // The criterion holds for the toughness split into its modes (Eq. 6):
+        // Eq. (5), or Benzeggagh-Kenane Gc = G1c + (Gsc - G1c) (Gs/Gc)^eta.
         let p = law.params();
         let k_eff = p.normal_stiffness * n * n + p.shear_stiffness * m * m;
         let g1 = toughness * p.normal_stiffness * n * n / k_eff;
         let gs = toughness * p.shear_stiffness * m * m / k_eff;
-        let crit = (g1 / p.normal_toughness).powf(p.exponent) + (gs / p.shear_toughness).powf(p.exponent);
-        prop_assert!((crit - 1.0).abs() < 1e-9, "criterion {}", crit);
+        let crit = match p.mixed_mode {
+            MixedMode::PowerLaw => {
+                (g1 / p.normal_toughness).powf(p.exponent) + (gs / p.shear_toughness).powf(p.exponent)
+            }
+            MixedMode::BenzeggaghKenane => {
+                let bk = p.normal_toughness
+                    + (p.shear_toughness - p.normal_toughness) * (gs / (g1 + gs)).powf(p.exponent);
+                toughness / bk
+            }
+        };
+        prop_assert!((crit - 1.0).abs() < 1e-9, "criterion {} ({:?})", crit, p.mixed_mode);
     }
 }

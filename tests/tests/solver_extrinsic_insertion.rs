@@ -53,12 +53,12 @@
 use hfdem::insertion::{CohesiveMesh, Region, insert};
 use hfdem::mesh::{BoxMethod, BoxSpec, TetMesh, box_mesh};
 use hfdem::run::{Quiet, run};
-use hfdem::scene::{Insertion, Scene, SofteningScene};
+use hfdem::scene::{Insertion, MixedModeScene, Scene, SofteningScene};
 use hfdem::solver::Model;
 use hfdem::solver::cohesive::Rule;
 use hfdem::solver::extrinsic::{Extrinsic, ExtrinsicSpec, facet_traction};
 use hfdem::solver::solid::{self, Elastic};
-use hfdem_kernel::{CohesiveLaw, ExtrinsicLaw, LawParams, Softening, Traction};
+use hfdem_kernel::{CohesiveLaw, ExtrinsicLaw, LawParams, MixedMode, Softening, Traction};
 use rand_chacha::ChaCha8Rng;
 use rand_core::{Rng, SeedableRng};
 
@@ -529,6 +529,25 @@ fn extrinsic_refuses_printed_eq2_softening_naming_the_option() {
     assert!(e.contains("cohesive.softening"), "{e}");
     scene.cohesive.softening = SofteningScene::Linear;
     assert!(scene.validate().is_ok());
+}
+
+#[test]
+fn extrinsic_refuses_benzeggagh_kenane_naming_the_field() {
+    let text = "[cohesive]\nmixed_mode = \"benzeggagh_kenane\"\nexponent = 0.5\n";
+    let mut scene = Scene::from_toml(text, std::path::Path::new("bk.toml")).unwrap();
+    assert_eq!(scene.cohesive.mixed_mode, MixedModeScene::BenzeggaghKenane);
+    assert!(scene.validate().is_ok(), "intrinsic + BK (eta 0.5) refused");
+    let law = CohesiveLaw::new(scene.cohesive.params(), scene.cohesive.softening()).unwrap();
+    assert_eq!(law.params().mixed_mode, MixedMode::BenzeggaghKenane);
+    scene.cohesive.insertion = Insertion::Extrinsic;
+    let e = scene.validate().unwrap_err().to_string();
+    assert!(e.contains("cohesive.mixed_mode"), "{e}");
+    // The power law refuses 0.5 (gamma >= 1), naming the field.
+    let text = "[cohesive]\nexponent = 0.5\n";
+    let e = Scene::from_toml(text, std::path::Path::new("p.toml"))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("cohesive.exponent"), "{e}");
 }
 
 #[test]

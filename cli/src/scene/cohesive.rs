@@ -1,6 +1,6 @@
 //! The cohesive law (Table 1) and where and how its elements are integrated.
 
-use hfdem_kernel::{LawParams, Softening};
+use hfdem_kernel::{LawParams, MixedMode, Softening};
 use serde::{Deserialize, Serialize};
 
 use crate::insertion::Region;
@@ -106,6 +106,23 @@ pub enum SofteningScene {
     PrintedEq2,
 }
 
+/// Mixed-mode criterion, by name (docs/theory.md#mixed-mode-criteria).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum MixedModeScene {
+    /// The power law of Eq. (5), exponent gamma (default, the paper's).
+    #[default]
+    PowerLaw,
+    /// Benzeggagh-Kenane, exponent eta (intrinsic insertion only).
+    BenzeggaghKenane,
+}
+
+impl MixedModeScene {
+    fn is_power_law(&self) -> bool {
+        *self == MixedModeScene::PowerLaw
+    }
+}
+
 /// Cohesive law and elements.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -133,8 +150,12 @@ pub struct CohesiveScene {
     pub normal_toughness: f64,
     /// G_shear_c (N/mm).
     pub shear_toughness: f64,
-    /// Exponent gamma of Eq. (5).
+    /// Exponent of the mixed-mode criterion: gamma of the Eq. (5) power
+    /// law (>= 1) or eta of Benzeggagh-Kenane (> 0).
     pub exponent: f64,
+    /// `"power_law"` (default, Eq. 5) or `"benzeggagh_kenane"`.
+    #[serde(skip_serializing_if = "MixedModeScene::is_power_law")]
+    pub mixed_mode: MixedModeScene,
     /// Softening branch.
     pub softening: SofteningScene,
     /// Facet integration rule.
@@ -168,6 +189,7 @@ impl Default for CohesiveScene {
             normal_toughness: p.normal_toughness,
             shear_toughness: p.shear_toughness,
             exponent: p.exponent,
+            mixed_mode: MixedModeScene::PowerLaw,
             softening: SofteningScene::Linear,
             integration: Integration::Nodal,
             region: Region::All,
@@ -190,6 +212,10 @@ impl CohesiveScene {
             normal_toughness: self.normal_toughness,
             shear_toughness: self.shear_toughness,
             exponent: self.exponent,
+            mixed_mode: match self.mixed_mode {
+                MixedModeScene::PowerLaw => MixedMode::PowerLaw,
+                MixedModeScene::BenzeggaghKenane => MixedMode::BenzeggaghKenane,
+            },
         }
     }
 

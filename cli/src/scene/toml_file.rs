@@ -110,6 +110,11 @@ mod tests {
             ("[time]\nmass_scaling = 0.0\n", "time.mass_scaling"),
             ("[loading]\nfast_velocity = -5.0\n", "loading.fast_velocity"),
             ("[cohesive]\nnormal_strength = 5000.0\n", "cohesive"),
+            ("[cohesive]\nshear_toughness = 0.0\n", "cohesive.shear_toughness"),
+            (
+                "[cohesive]\nmixed_mode = \"benzeggagh_kenane\"\nexponent = 0.0\n",
+                "cohesive.exponent",
+            ),
         ];
         for (text, field) in cases {
             let msg = Scene::from_toml(text, Path::new("s.toml"))

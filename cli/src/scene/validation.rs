@@ -87,8 +87,21 @@ impl Scene {
                 format!("{} must lie in (-1, 0.5)", m.poisson_ratio),
             ));
         }
-        hfdem_kernel::CohesiveLaw::new(self.cohesive.params(), self.cohesive.softening())
-            .map_err(|e| invalid("cohesive", e.to_string()))?;
+        hfdem_kernel::CohesiveLaw::new(self.cohesive.params(), self.cohesive.softening()).map_err(|e| {
+            use hfdem_kernel::LawError as L;
+            let field = match e {
+                L::NormalStiffness => "cohesive.normal_stiffness",
+                L::ShearStiffness => "cohesive.shear_stiffness",
+                L::NormalStrength => "cohesive.normal_strength",
+                L::ShearStrength => "cohesive.shear_strength",
+                L::NormalToughness => "cohesive.normal_toughness",
+                L::ShearToughness => "cohesive.shear_toughness",
+                L::Exponent => "cohesive.exponent",
+                L::MixedMode => "cohesive.mixed_mode",
+                L::Range | L::SnapBack => "cohesive",
+            };
+            invalid(field, e.to_string())
+        })?;
         hfdem_kernel::Weibull::new(self.weibull.params()).map_err(|e| invalid("weibull", e.to_string()))?;
         self.validate_flaws()?;
         let l = &self.loading;
@@ -153,6 +166,13 @@ impl Scene {
                     "cohesive.softening",
                     "extrinsic insertion has linear softening only (its law starts at the strength \
                      and has no elastic branch to pair with Eq. (2) as printed); use \"linear\" \
+                     or cohesive.insertion = \"intrinsic\"",
+                ));
+            }
+            if self.cohesive.mixed_mode != super::MixedModeScene::PowerLaw {
+                return Err(invalid(
+                    "cohesive.mixed_mode",
+                    "extrinsic insertion has the power law of Eq. (5) only; use \"power_law\" \
                      or cohesive.insertion = \"intrinsic\"",
                 ));
             }

@@ -31,7 +31,7 @@ mod update;
 mod tests;
 
 use crate::law::{
-    CohesiveLaw, LawError, LawParams, MIN_MODE_RATIO, MIN_STRENGTH_FRACTION, Opening, Softening,
+    CohesiveLaw, LawError, LawParams, MIN_MODE_RATIO, MIN_STRENGTH_FRACTION, MixedMode, Opening, Softening,
 };
 use crate::real::Real;
 
@@ -94,11 +94,15 @@ impl<T: Real> ExtrinsicLaw<T> {
     /// no snap-back of the intrinsic law at the reference strength), and in
     /// addition requires `beta = tau_0/sigma_0` within
     /// [`MIN_MODE_RATIO`, 1/`MIN_MODE_RATIO`] ([`LawError::Range`]), so
-    /// that `beta^2` and the effective opening stay finite in `f32`.
+    /// that `beta^2` and the effective opening stay finite in `f32`, and
+    /// the power law of Eq. (5) ([`LawError::MixedMode`] otherwise).
     ///
     /// Only the contact penalty `K1` of the stiffnesses is used.
     pub fn new(params: LawParams<T>) -> Result<Self, LawError> {
         CohesiveLaw::new(params, Softening::Linear)?;
+        if params.mixed_mode != MixedMode::PowerLaw {
+            return Err(LawError::MixedMode);
+        }
         let beta = params.shear_to_normal_strength();
         let b = beta.to_f64();
         if !(MIN_MODE_RATIO..=1.0 / MIN_MODE_RATIO).contains(&b) {

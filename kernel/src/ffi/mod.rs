@@ -23,8 +23,12 @@
 //!
 //! Property order (`props`, [`HFDEM_NPROPS`] = 8 values): K1 (N/mm^3),
 //! K2 = K3 (N/mm^3), sigma_0 (MPa), tau_0 (MPa), G1c (N/mm), G_shear_c
-//! (N/mm), gamma (Eq. 5 exponent, >= 1), softening flag (0 = energy-
-//! consistent linear, 1 = Eq. 2 as printed).
+//! (N/mm), the exponent of the mixed-mode criterion (gamma of the Eq. 5
+//! power law, >= 1, or eta of Benzeggagh-Kenane, > 0), law options (0 =
+//! energy-consistent linear softening and the power law, 1 = Eq. 2 as
+//! printed and the power law, 2 = linear and Benzeggagh-Kenane, 3 = Eq. 2
+//! as printed and Benzeggagh-Kenane: bit 0 the softening, bit 1 the
+//! criterion).
 //!
 //! State per point ([`HFDEM_NSTATEV`] = 3): 0 largest effective opening
 //! delta_max (mm), 1 damage D, 2 dissipated energy per unit area (N/mm).

@@ -2,7 +2,7 @@
 //! into the law's parameters and validated, and the law rebuilt from a
 //! caller's law struct.
 
-use crate::law::{CohesiveLaw, LawError, LawParams, Softening};
+use crate::law::{CohesiveLaw, LawError, LawParams, MixedMode, Softening};
 use crate::real::Real;
 
 use super::{
@@ -24,7 +24,9 @@ impl core::fmt::Display for PropsError {
             PropsError::Null => f.write_str("the props pointer is null"),
             PropsError::Count(n) => write!(f, "expected {HFDEM_NPROPS} properties, got {n}"),
             PropsError::Softening => {
-                f.write_str("props[7] (softening flag) must be 0 (linear) or 1 (printed Eq. 2)")
+                f.write_str(
+                    "props[7] (law options) must be 0 (linear softening, power law), 1 (printed Eq. 2, power law), 2 (linear, Benzeggagh-Kenane) or 3 (printed Eq. 2, Benzeggagh-Kenane)",
+                )
             }
             PropsError::Law(error) => write!(f, "{error}"),
         }
@@ -49,11 +51,15 @@ pub(super) unsafe fn read_props<T: Copy>(props: *const T, nprops: i32) -> Result
 /// Splits the flat properties into the law's parameters and softening.
 pub(super) fn parse<T: Real>(props: &[T; 8]) -> Result<(LawParams<T>, Softening), PropsError> {
     let [k1, k2, s0, t0, g1, gs, gamma, flag] = *props;
-    let softening = if flag == T::ZERO {
-        Softening::Linear
-    } else if flag == T::ONE {
-        Softening::PrintedEq2
-    } else {
+    // The law options: 0, 1, 2 or 3 = softening (bit 0) + 2 x criterion (bit 1).
+    let two = T::ONE + T::ONE;
+    let options = [
+        (T::ZERO, Softening::Linear, MixedMode::PowerLaw),
+        (T::ONE, Softening::PrintedEq2, MixedMode::PowerLaw),
+        (two, Softening::Linear, MixedMode::BenzeggaghKenane),
+        (two + T::ONE, Softening::PrintedEq2, MixedMode::BenzeggaghKenane),
+    ];
+    let Some(&(_, softening, mixed_mode)) = options.iter().find(|o| o.0 == flag) else {
         return Err(PropsError::Softening);
     };
     let params = LawParams {
@@ -64,6 +70,7 @@ pub(super) fn parse<T: Real>(props: &[T; 8]) -> Result<(LawParams<T>, Softening)
         normal_toughness: g1,
         shear_toughness: gs,
         exponent: gamma,
+        mixed_mode,
     };
     Ok((params, softening))
 }

@@ -2,14 +2,16 @@
 //! derived constants that every update uses.
 
 use super::params::{MIN_MODE_RATIO, MIN_SOFTENING, MIN_STRENGTH_FRACTION};
-use super::{CohesiveLaw, Criterion, LawError, LawParams, Softening};
+use super::{CohesiveLaw, Criterion, LawError, LawParams, MixedMode, Softening};
 use crate::real::Real;
 
 impl<T: Real> CohesiveLaw<T> {
     /// Validates `params`: all values finite and positive, `exponent >= 1`
-    /// (which makes the smallest `delta_c / delta_m^0` over all mode mixes
-    /// that of pure mode I or pure shear), and no snap-back at the
-    /// reference strengths.
+    /// for the power law of Eq. (5) (which makes the smallest
+    /// `delta_c / delta_m^0` over all mode mixes that of pure mode I or
+    /// pure shear) or `> 0` for Benzeggagh-Kenane, and no snap-back at the
+    /// reference strengths (for Benzeggagh-Kenane, with the smaller
+    /// toughness in both pure modes: a bound that holds for every mix).
     pub fn new(params: LawParams<T>, softening: Softening) -> Result<Self, LawError> {
         let positive = |x: T| x.is_finite() && x > T::ZERO;
         let checks = [
@@ -25,15 +27,19 @@ impl<T: Real> CohesiveLaw<T> {
                 return Err(error);
             }
         }
-        if !(params.exponent.is_finite() && params.exponent >= T::ONE) {
-            return Err(LawError::Exponent);
-        }
-        let criterion = if params.exponent == T::ONE {
-            Criterion::Linear
-        } else if params.exponent == T::ONE + T::ONE {
-            Criterion::Quadratic
-        } else {
-            Criterion::Power(params.exponent)
+        let eta_ok = params.exponent.is_finite() && params.exponent > T::ZERO;
+        let criterion = match params.mixed_mode {
+            MixedMode::BenzeggaghKenane if eta_ok => Criterion::BenzeggaghKenane(params.exponent),
+            MixedMode::PowerLaw if eta_ok && params.exponent >= T::ONE => {
+                if params.exponent == T::ONE {
+                    Criterion::Linear
+                } else if params.exponent == T::ONE + T::ONE {
+                    Criterion::Quadratic
+                } else {
+                    Criterion::Power(params.exponent)
+                }
+            }
+            _ => return Err(LawError::Exponent),
         };
         let ratio = params.shear_to_normal_strength();
         let margin = T::ONE + T::from_f64(MIN_SOFTENING);
@@ -46,9 +52,21 @@ impl<T: Real> CohesiveLaw<T> {
         // x = 0 and x -> infinity: the ratio is never below the smaller
         // of its pure mode I and pure shear values.
         // Mode I: delta_c/delta_1^0 = 2 G1c K1 / s^2 >= 1 + margin.
-        let limit_normal = (two * params.normal_toughness * params.normal_stiffness / margin).sqrt();
         // Shear: 2 Gsc K2 / (s ratio)^2 >= 1 + margin.
-        let limit_shear = (two * params.shear_toughness * params.shear_stiffness / margin).sqrt() / ratio;
+        // Benzeggagh-Kenane: delta_c/delta_m^0 = 2 Gc(B) (n^2/d10^2 +
+        // m^2/ds0^2) / (n^2 K1 + m^2 K2), Gc(B) between G1c and Gsc; the
+        // second factor is a ratio of two linear functions of m^2, so it
+        // lies between its pure-mode values: the pure-mode bounds with
+        // min(G1c, Gsc) in both hold for every mix (a conservative limit).
+        let (g1, gs) = match params.mixed_mode {
+            MixedMode::PowerLaw => (params.normal_toughness, params.shear_toughness),
+            MixedMode::BenzeggaghKenane => {
+                let g = params.normal_toughness.min(params.shear_toughness);
+                (g, g)
+            }
+        };
+        let limit_normal = (two * g1 * params.normal_stiffness / margin).sqrt();
+        let limit_shear = (two * gs * params.shear_stiffness / margin).sqrt() / ratio;
         let strength_limit = limit_normal.min(limit_shear);
         let normal = |x: T| x.is_finite() && x.to_f64().abs() >= f64::from(f32::MIN_POSITIVE);
         let inv_k1 = T::ONE / params.normal_stiffness;

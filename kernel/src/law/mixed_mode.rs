@@ -1,5 +1,6 @@
-//! The mixed-mode onset and final openings, Eqs. (3)-(5), and the mode mix
-//! of an opening.
+//! The mixed-mode onset and final openings, Eqs. (3)-(5) (or the
+//! Benzeggagh-Kenane criterion in place of Eq. 5), and the mode mix of an
+//! opening.
 
 use super::{CohesiveLaw, Opening};
 use crate::real::Real;
@@ -11,6 +12,8 @@ pub(super) enum Criterion<T> {
     Linear,
     Quadratic,
     Power(T),
+    /// Benzeggagh-Kenane with exponent eta.
+    BenzeggaghKenane(T),
 }
 
 impl<T: Real> CohesiveLaw<T> {
@@ -40,10 +43,16 @@ impl<T: Real> CohesiveLaw<T> {
     /// `delta_c = 2 (1+beta^2) / (dm0 [(K1/G1c)^g + (beta^2 K2/Gsc)^g]^(1/g))`,
     /// multiplied through by `n^2` so that it holds for every beta in
     /// [0, infinity].
+    ///
+    /// Benzeggagh-Kenane instead: `delta_c = 2 Gc / (dm0 (n^2 K1 + m^2 K2))`
+    /// with `Gc = G1c + (Gsc - G1c) B^eta` and the shear fraction of the
+    /// energy under proportional loading `B = m^2 K2 / (n^2 K1 + m^2 K2)`
+    /// (the energies of the two modes stand as their stiffness x cosine^2).
     #[inline(always)]
     pub(super) fn final_dir(&self, dm0: T, n: T, m: T) -> T {
         let a = n * n * self.k1_over_g1;
         let b = m * m * self.k2_over_gs;
+        let two = T::ONE + T::ONE;
         let norm = match self.criterion {
             Criterion::Linear => a + b,
             Criterion::Quadratic => (a * a + b * b).sqrt(),
@@ -52,8 +61,18 @@ impl<T: Real> CohesiveLaw<T> {
                 let (ra, rb) = (a / big, b / big);
                 big * (ra.powf(g) + rb.powf(g)).powf(T::ONE / g)
             }
+            Criterion::BenzeggaghKenane(eta) => {
+                let (g1, gs) = (self.params.normal_toughness, self.params.shear_toughness);
+                let k_n = n * n * self.params.normal_stiffness;
+                let k_s = m * m * self.params.shear_stiffness;
+                // n^2 + m^2 = 1, so k_n + k_s >= min(K1, K2) > 0.
+                let k_m = k_n + k_s;
+                let mix = k_s / k_m;
+                let gc = g1 + (gs - g1) * mix.powf(eta);
+                return two * gc / (dm0 * k_m);
+            }
         };
-        (T::ONE + T::ONE) / (dm0 * norm)
+        two / (dm0 * norm)
     }
 
     /// Direction cosines `(n, m)` of an opening and its effective opening,

@@ -36,7 +36,7 @@ mod scaled_tests;
 mod tests;
 
 use mixed_mode::Criterion;
-pub use params::{LawError, LawParams, MIN_MODE_RATIO, MIN_SOFTENING, MIN_STRENGTH_FRACTION};
+pub use params::{LawError, LawParams, MIN_MODE_RATIO, MIN_SOFTENING, MIN_STRENGTH_FRACTION, MixedMode};
 pub use softening::Softening;
 pub use state::{CohesiveState, Opening, PointStatus, Traction, Update};
 

@@ -21,8 +21,12 @@ pub enum LawError {
     NormalToughness,
     /// `shear_toughness` (G_shear_c, N/mm) must be finite and > 0.
     ShearToughness,
-    /// `exponent` (gamma of Eq. 5) must be finite and >= 1.
+    /// `exponent` must be finite and >= 1 (gamma of the Eq. 5 power law)
+    /// or finite and > 0 (eta of Benzeggagh-Kenane).
     Exponent,
+    /// The law does not support this mixed-mode criterion (the extrinsic
+    /// law has the power law of Eq. 5 only).
+    MixedMode,
     /// The parameters are individually valid but their ratios are not
     /// representable: `K/G` and `sigma_0/K` must be normal floats and the
     /// ratio of the shear to the normal onset opening within
@@ -42,7 +46,12 @@ impl core::fmt::Display for LawError {
             LawError::ShearStrength => "`shear_strength` (tau_0, MPa) must be finite and positive",
             LawError::NormalToughness => "`normal_toughness` (G1c, N/mm) must be finite and positive",
             LawError::ShearToughness => "`shear_toughness` (G_shear_c, N/mm) must be finite and positive",
-            LawError::Exponent => "`exponent` (gamma of Eq. 5) must be finite and at least 1",
+            LawError::Exponent => {
+                "`exponent` must be finite and at least 1 (gamma of the Eq. 5 power law) or finite and positive (eta of Benzeggagh-Kenane)"
+            }
+            LawError::MixedMode => {
+                "`mixed_mode`: the extrinsic law supports the power law of Eq. 5 only, not Benzeggagh-Kenane"
+            }
             LawError::Range => {
                 "parameter ratios out of range: K/G and sigma_0/K must be normal numbers and (tau_0/K2)/(sigma_0/K1) within 1e-6..1e6"
             }
@@ -67,6 +76,20 @@ pub const MIN_MODE_RATIO: f64 = 1e-6;
 /// Smallest admissible facet strength, as a fraction of
 /// [`CohesiveLaw::strength_limit`]; keeps the onset openings normal floats.
 pub const MIN_STRENGTH_FRACTION: f64 = 1e-9;
+
+/// The mixed-mode fracture criterion that gives the toughness of a mode
+/// mix, and with it the final opening (docs/theory.md#mixed-mode-criteria).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum MixedMode {
+    /// Eq. (5), the power law: `(G1/G1c)^gamma + (Gs/Gsc)^gamma = 1`
+    /// (the paper's, gamma = [`LawParams::exponent`] >= 1).
+    #[default]
+    PowerLaw,
+    /// Benzeggagh-Kenane (1996): `Gc = G1c + (Gsc - G1c) B^eta` with the
+    /// shear fraction of the energy `B = Gs/(G1 + Gs)` and eta =
+    /// [`LawParams::exponent`] > 0.
+    BenzeggaghKenane,
+}
 
 /// Named parameters of the cohesive law (Eqs. 1-5).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -104,8 +127,11 @@ pub struct LawParams<T> {
     pub normal_toughness: T,
     /// G_shear_c = G2c = G3c, shear fracture energy (N/mm).
     pub shear_toughness: T,
-    /// gamma, exponent of the energy criterion Eq. (5); >= 1.
+    /// The exponent of the mixed-mode criterion: gamma of the Eq. (5)
+    /// power law (>= 1) or eta of Benzeggagh-Kenane (> 0).
     pub exponent: T,
+    /// The mixed-mode criterion (the paper's: the power law of Eq. 5).
+    pub mixed_mode: MixedMode,
 }
 
 impl LawParams<f64> {
@@ -119,6 +145,7 @@ impl LawParams<f64> {
         normal_toughness: 0.04,
         shear_toughness: 0.04,
         exponent: 2.0,
+        mixed_mode: MixedMode::PowerLaw,
     };
 }
 
@@ -143,6 +170,7 @@ impl LawParams<f64> {
             normal_toughness: T::from_f64(self.normal_toughness),
             shear_toughness: T::from_f64(self.shear_toughness),
             exponent: T::from_f64(self.exponent),
+            mixed_mode: self.mixed_mode,
         }
     }
 }
