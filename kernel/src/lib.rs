@@ -10,6 +10,9 @@
 //!   for facets inserted when their traction reaches their strength:
 //!   no elastic branch, Camacho-Ortiz effective opening, power-law mixed
 //!   toughness, and the matching insertion criterion.
+//! - [`element::facet`]: the six-node cohesive facet (COH3D6-like) around
+//!   the law: node positions in, node forces, tractions, states, energies
+//!   and the stable-step stiffness out, nodal or Gauss rule.
 //! - [`integrate_block`]: the batch entry point over `nblock` points
 //!   ([`integrate_block_scaled`] with a penalty scale per point).
 //! - [`Weibull`]: facet strengths of Eq. (8), sampled by inverse transform
@@ -38,6 +41,7 @@
 extern crate std;
 
 pub mod block;
+pub mod element;
 pub mod extrinsic;
 #[cfg(feature = "capi")]
 pub mod ffi;
@@ -54,5 +58,8 @@ pub use law::{
     CohesiveLaw, CohesiveState, LawError, LawParams, MIN_MODE_RATIO, MIN_SOFTENING, MIN_STRENGTH_FRACTION,
     MixedMode, Opening, PointStatus, Softening, Traction, Update,
 };
+/// The `nalgebra` the element API is written in (re-exported so that a host
+/// names the same version).
+pub use nalgebra;
 pub use real::Real;
 pub use strength::{StrengthError, Weibull, WeibullParams};

@@ -2,27 +2,13 @@
 //! lengths, the signed volume of a tetrahedron and the area and normal of a
 //! triangle.
 
-use hfdem_kernel::Real;
-
 pub(crate) fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
 }
 
-/// Dot product (in any [`Real`]: the solver uses it in f32 too).
-#[inline(always)]
-pub fn dot<T: Real>(a: [T; 3], b: [T; 3]) -> T {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-/// Cross product.
-#[inline(always)]
-pub fn cross<T: Real>(a: [T; 3], b: [T; 3]) -> [T; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
+/// Dot and cross products of 3-vectors (in any `hfdem_kernel::Real`:
+/// the solver uses them in f32 too), the kernel's.
+pub use hfdem_kernel::element::{cross, dot};
 
 pub(crate) fn norm(a: [f64; 3]) -> f64 {
     dot(a, a).sqrt()

@@ -20,9 +20,10 @@ use hfdem_kernel::{
 pub mod penalty;
 pub mod rule;
 
+pub use hfdem_kernel::element::Frame;
 pub use rule::Rule;
 
-use crate::mesh::{cross, dot};
+use crate::mesh::dot;
 use penalty::Penalty;
 
 /// Integration points per facet (both rules).
@@ -47,52 +48,6 @@ pub enum PointLaw<'a, T> {
     /// (docs/theory.md#shifted-insertion), point by point through the
     /// batch entry point, never on the elastic fast path.
     Shifted(&'a CohesiveLaw<T>),
-}
-
-/// Orthonormal frame of a facet: normal (A to B) and two tangents.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct Frame<T = f64> {
-    /// Unit normal.
-    pub n: [T; 3],
-    /// First unit tangent.
-    pub t1: [T; 3],
-    /// Second unit tangent, `n x t1`.
-    pub t2: [T; 3],
-}
-
-impl<T: Real> Frame<T> {
-    /// Frame of the triangle `x` (counter-clockwise seen from B).
-    #[inline(always)]
-    pub fn of_triangle(x: &[[T; 3]; 3]) -> Self {
-        let e1 = [x[1][0] - x[0][0], x[1][1] - x[0][1], x[1][2] - x[0][2]];
-        let e2 = [x[2][0] - x[0][0], x[2][1] - x[0][1], x[2][2] - x[0][2]];
-        let n = cross(e1, e2);
-        let inv_n = T::ONE / dot(n, n).sqrt();
-        let inv_t = T::ONE / dot(e1, e1).sqrt();
-        let n = n.map(|v| v * inv_n);
-        let t1 = e1.map(|v| v * inv_t);
-        Frame {
-            n,
-            t1,
-            t2: cross(n, t1),
-        }
-    }
-
-    /// Global jump to local opening.
-    #[inline(always)]
-    pub fn local(&self, d: [T; 3]) -> Opening<T> {
-        Opening {
-            normal: dot(d, self.n),
-            shear1: dot(d, self.t1),
-            shear2: dot(d, self.t2),
-        }
-    }
-
-    /// Local traction to global.
-    #[inline(always)]
-    pub fn global(&self, t: &Traction<T>) -> [T; 3] {
-        [0, 1, 2].map(|i| t.normal * self.n[i] + t.shear1 * self.t1[i] + t.shear2 * self.t2[i])
-    }
 }
 
 /// The cohesive elements of a model, structure of arrays, in the loop's
@@ -153,6 +108,24 @@ pub struct CohesiveCounts {
 }
 
 impl<T: Real> Cohesive<T> {
+    /// Every element, as one work unit for [`forces`] or
+    /// [`forces_reference`].
+    pub fn chunk(&mut self) -> CohesiveChunk<'_, T> {
+        CohesiveChunk {
+            nodes: &self.nodes,
+            x0: &self.x0,
+            weight: &self.weight,
+            strength: &self.strength,
+            state: &mut self.state,
+            elastic: &mut self.elastic,
+            limit2: &self.limit2,
+            initial: &self.initial,
+            offset: &self.offset,
+            scale: &self.scale,
+            integration: self.integration,
+        }
+    }
+
     /// Number of elements.
     pub fn len(&self) -> usize {
         self.nodes.len()
@@ -392,6 +365,59 @@ pub fn forces_by<T: Real, const B: usize>(
             }
         }
         start = end;
+    }
+    (out, counts)
+}
+
+/// The reference path of [`forces`] for the intrinsic law: every element
+/// of `chunk` through the kernel's six-node facet element
+/// ([`hfdem_kernel::element::facet`]) one by one, no fast path, no
+/// batching: its reference positions and displacements (rounded to `T`)
+/// in, node forces, new states and energies out. [`forces`] and the fused
+/// face loop are tested against it (`tests/tests/solver_facet_element.rs`).
+/// The point weight is the element's own, area/3 from its reference
+/// positions, and each element's strength its first point's.
+pub fn forces_reference<T: Real + hfdem_kernel::nalgebra::Scalar>(
+    law: &CohesiveLaw<T>,
+    chunk: CohesiveChunk<'_, T>,
+    u: &[[f64; 3]],
+    mut force: impl Scatter<T>,
+    energy: bool,
+) -> (CohesiveEnergy, CohesiveCounts) {
+    use hfdem_kernel::element::{FacetNodes, facet};
+    use hfdem_kernel::nalgebra::{Point3, Vector3};
+    let mut out = CohesiveEnergy::default();
+    let mut counts = CohesiveCounts::default();
+    for (e, nodes) in chunk.nodes.iter().enumerate() {
+        let facet_nodes = FacetNodes {
+            reference: chunk.x0[e].map(|p| Point3::new(p[0], p[1], p[2])),
+            displacement: nodes.map(|k| {
+                let v = u[k as usize];
+                Vector3::new(T::from_f64(v[0]), T::from_f64(v[1]), T::from_f64(v[2]))
+            }),
+        };
+        let old = [0, 1, 2].map(|g| chunk.state[POINTS * e + g]);
+        let c = chunk.scale.get(e).copied().unwrap_or(T::ONE);
+        let r = facet(
+            law,
+            chunk.integration,
+            &facet_nodes,
+            &old,
+            chunk.strength[POINTS * e],
+            c,
+        );
+        force.add(e, nodes, &r.force.map(|v| [v[0], v[1], v[2]]));
+        let mut elastic = true;
+        for (g, st) in r.state.iter().enumerate() {
+            chunk.state[POINTS * e + g] = *st;
+            elastic &= st.damage <= T::ZERO && st.max_opening * st.max_opening < chunk.limit2[e];
+            counts.rejected += usize::from(r.status[g] != PointStatus::Ok);
+        }
+        chunk.elastic[e] = elastic;
+        if energy {
+            out.elastic += r.recoverable.to_f64();
+            out.dissipated += r.dissipated.to_f64();
+        }
     }
     (out, counts)
 }
