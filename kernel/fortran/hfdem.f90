@@ -81,9 +81,40 @@ module hfdem
     integer(c_int32_t) :: error = 0
   end type
 
+  integer(c_int32_t), parameter, public :: HFDEM_RULE_NODAL = 0
+  integer(c_int32_t), parameter, public :: HFDEM_RULE_GAUSS = 1
+
+  !> HfdemFacetInF64: one six-node facet's inputs (node pairs 0-2
+  !> counter-clockwise seen from side B; reference(3*k+1:3*k+3) is pair
+  !> k's position, displacement the nodes a0, a1, a2, b0, b1, b2,
+  !> state(3*p+1:3*p+3) point p's delta_max, D, G).
+  type, bind(c), public :: hfdem_facet_in_f64
+    real(c_double) :: reference(9) = 0.0_c_double
+    real(c_double) :: displacement(18) = 0.0_c_double
+    real(c_double) :: state(9) = 0.0_c_double
+    real(c_double) :: strength = 0.0_c_double
+    real(c_double) :: scale = 1.0_c_double
+  end type
+
+  !> HfdemFacetOutF64: node forces (N), point tractions (MPa, local),
+  !> new states, the frame (rows n, t1, t2), energies (N mm), the pair
+  !> stiffness of the stable step (N/mm), the reference area (mm^2).
+  type, bind(c), public :: hfdem_facet_out_f64
+    real(c_double) :: force(18) = 0.0_c_double
+    real(c_double) :: traction(9) = 0.0_c_double
+    real(c_double) :: state(9) = 0.0_c_double
+    real(c_double) :: frame(9) = 0.0_c_double
+    real(c_double) :: dissipated = 0.0_c_double
+    real(c_double) :: recoverable = 0.0_c_double
+    real(c_double) :: pair_stiffness = 0.0_c_double
+    real(c_double) :: area = 0.0_c_double
+    integer(c_int32_t) :: n_rejected = 0
+    integer(c_int32_t) :: reserved = 0
+  end type
+
   public :: hfdem_nstatev, hfdem_nprops, hfdem_law_init_f64, hfdem_law_init_f32
   public :: hfdem_integrate_f64, hfdem_integrate_f32, hfdem_strength_limit_f64
-  public :: hfdem_stable_step_f64, hfdem_stable_step_f32, hfdem_facet_strengths
+  public :: hfdem_stable_step_f64, hfdem_stable_step_f32, hfdem_facet_strengths, hfdem_facet_f64
   public :: hfdem_version, hfdem_message, hfdem_error_text
 
   interface
@@ -171,6 +202,17 @@ module hfdem
       real(c_double), intent(inout) :: strength(*)
       character(kind=c_char), intent(inout) :: msg(*)
       integer(c_size_t), value :: msg_len
+      integer(c_int32_t) :: status
+    end function
+
+    !> Eqs. (1)-(6) on one six-node facet (rule HFDEM_RULE_NODAL or
+    !> HFDEM_RULE_GAUSS); HFDEM_FAILED leaves out untouched.
+    function hfdem_facet_f64(law, rule, input, out) bind(c, name='hfdem_facet_f64') result(status)
+      import :: hfdem_law_f64, hfdem_facet_in_f64, hfdem_facet_out_f64, c_int32_t
+      type(hfdem_law_f64), intent(in) :: law
+      integer(c_int32_t), value :: rule
+      type(hfdem_facet_in_f64), intent(in) :: input
+      type(hfdem_facet_out_f64), intent(inout) :: out
       integer(c_int32_t) :: status
     end function
 

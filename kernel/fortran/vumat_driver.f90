@@ -129,6 +129,35 @@ contains
     call expect('damaged', st(2, 1) > 0.0d0 .and. st(2, 1) < 1.0d0 .and. tr(1, 1) < 440.0d0)
     call expect('rejected_kept', all(st(:, 2) == 0.0d0) .and. all(tr(:, 2) == 0.0d0))
     call bk_check()
+    call facet_check()
+  end subroutine
+
+  !> The six-node facet element: a right triangle of legs 1 mm (area
+  !> 0.5 mm^2), side B opened uniformly by 1e-6 mm along z (below onset):
+  !> K1 d A on B, the opposite on A, in both rules.
+  subroutine facet_check()
+    type(hfdem_law_f64) :: law
+    type(hfdem_facet_in_f64) :: input
+    type(hfdem_facet_out_f64) :: out
+    character(kind=c_char) :: msg(8)
+    integer(c_int32_t) :: status, rule
+    real(c_double) :: on_a, on_b, want
+    status = hfdem_law_init_f64(law, props, 8_c_int32_t, msg, int(size(msg), c_size_t))
+    input%reference = [0.0d0, 0.0d0, 0.0d0, 1.0d0, 0.0d0, 0.0d0, 0.0d0, 1.0d0, 0.0d0]
+    input%displacement = 0.0d0
+    input%displacement(12:18:3) = 1.0d-6
+    input%strength = 440.0d0
+    want = 4.6d7 * 1.0d-6 * 0.5d0
+    do rule = HFDEM_RULE_NODAL, HFDEM_RULE_GAUSS
+      status = hfdem_facet_f64(law, rule, input, out)
+      on_a = out%force(3) + out%force(6) + out%force(9)
+      on_b = out%force(12) + out%force(15) + out%force(18)
+      call expect('facet_status', status == HFDEM_OK)
+      call expect('facet_force', abs(on_b - want) < 1.0d-9 .and. abs(on_a + want) < 1.0d-9)
+      call expect('facet_area', abs(out%area - 0.5d0) < 1.0d-15)
+    end do
+    status = hfdem_facet_f64(law, 7_c_int32_t, input, out)
+    call expect('facet_bad_rule', status == HFDEM_FAILED)
   end subroutine
 
   !> Benzeggagh-Kenane (law options 2) on MOOSE's bilinear_mixed_energy

@@ -68,6 +68,13 @@
 // Error code: an array pointer is not aligned for its element type.
 #define HFDEM_ERROR_MISALIGNED 7
 
+// Rule code of [`hfdem_facet_f64`]: nodal (Newton-Cotes) points at the
+// node pairs.
+#define HFDEM_RULE_NODAL 0
+
+// Rule code of [`hfdem_facet_f64`]: the 3-point Gauss rule.
+#define HFDEM_RULE_GAUSS 1
+
 // A validated cohesive law in double precision, filled by
 // [`hfdem_law_init_f64`]. Plain data owned by the caller: copy it, keep it
 // anywhere, no free needed.
@@ -221,6 +228,88 @@ typedef struct HfdemBlockF32 {
   struct HfdemOutF32 dt_factor;
 } HfdemBlockF32;
 
+// One facet's inputs in double precision: node pairs 0, 1, 2 run
+// counter-clockwise seen from side B (the normal points from A to B).
+typedef struct HfdemFacetInF64 {
+  // Reference positions of node pairs 0, 1, 2 (mm): x, y, z of each.
+  double reference[9];
+  // Displacements of nodes a0, a1, a2, b0, b1, b2 (mm): x, y, z of each.
+  double displacement[18];
+  // Start-of-step state of points 0, 1, 2: delta_max (mm), D, G (N/mm)
+  // of each.
+  double state[9];
+  // The facet's normal strength (MPa).
+  double strength;
+  // Factor on both penalties (1: the law's own).
+  double scale;
+} HfdemFacetInF64;
+
+// One facet's outputs in double precision.
+typedef struct HfdemFacetOutF64 {
+  // Internal (resisting) forces on a0, a1, a2, b0, b1, b2 (N), global.
+  double force[18];
+  // Local tractions of points 0, 1, 2 (MPa): normal, shear 1, shear 2.
+  double traction[9];
+  // End-of-step state of points 0, 1, 2 (as the input's).
+  double state[9];
+  // Rows: the unit normal and the two unit tangents of the current
+  // mid-surface.
+  double frame[9];
+  // Energy dissipated by the facet so far (N mm).
+  double dissipated;
+  // Recoverable energy stored in the facet (N mm).
+  double recoverable;
+  // Stiffness (N/mm) of the spring between a node and its partner that
+  // bounds the facet's next step: node pair masses m_a, m_b (t) are
+  // stable for `dt <= 2 sqrt(m_a m_b / ((m_a + m_b) pair_stiffness))`.
+  double pair_stiffness;
+  // Reference area (mm^2).
+  double area;
+  // Points rejected (non-finite opening or inadmissible strength):
+  // their state kept, no traction.
+  int32_t n_rejected;
+  // Zero.
+  int32_t reserved;
+} HfdemFacetOutF64;
+
+// Single-precision twin of [`HfdemFacetInF64`].
+typedef struct HfdemFacetInF32 {
+  // As [`HfdemFacetInF64::reference`].
+  float reference[9];
+  // As [`HfdemFacetInF64::displacement`].
+  float displacement[18];
+  // As [`HfdemFacetInF64::state`].
+  float state[9];
+  // As [`HfdemFacetInF64::strength`].
+  float strength;
+  // As [`HfdemFacetInF64::scale`].
+  float scale;
+} HfdemFacetInF32;
+
+// Single-precision twin of [`HfdemFacetOutF64`].
+typedef struct HfdemFacetOutF32 {
+  // As [`HfdemFacetOutF64::force`].
+  float force[18];
+  // As [`HfdemFacetOutF64::traction`].
+  float traction[9];
+  // As [`HfdemFacetOutF64::state`].
+  float state[9];
+  // As [`HfdemFacetOutF64::frame`].
+  float frame[9];
+  // As [`HfdemFacetOutF64::dissipated`].
+  float dissipated;
+  // As [`HfdemFacetOutF64::recoverable`].
+  float recoverable;
+  // As [`HfdemFacetOutF64::pair_stiffness`].
+  float pair_stiffness;
+  // As [`HfdemFacetOutF64::area`].
+  float area;
+  // As [`HfdemFacetOutF64::n_rejected`].
+  int32_t n_rejected;
+  // Zero.
+  int32_t reserved;
+} HfdemFacetOutF32;
+
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
@@ -328,6 +417,36 @@ int32_t hfdem_integrate_f64(const struct HfdemLawF64 *law,
 int32_t hfdem_integrate_f32(const struct HfdemLawF32 *law,
                             const struct HfdemBlockF32 *block,
                             struct HfdemReport *report);
+
+// Eqs. (1)-(6) on one six-node cohesive facet (COH3D6-like): the jumps of
+// its three node pairs, the frame of the current mid-surface, the rule's
+// three points (`rule`: [`HFDEM_RULE_NODAL`] or [`HFDEM_RULE_GAUSS`]),
+// the law at each (penalties times `scale`), and the node forces,
+// tractions, new states, energies and stable-step stiffness in `out`;
+// bit for bit the Rust `hfdem_kernel::element::facet`.
+//
+// Returns [`HFDEM_OK`]; [`HFDEM_UNRELIABLE`] if some points were rejected
+// (`out.n_rejected`; their state kept, no traction); [`HFDEM_FAILED`]
+// with `out` untouched if `law`, `input` or `out` is null or misaligned,
+// the law was not filled by `hfdem_law_init_f64` (or was changed since),
+// or `rule` is not a rule code. `out` may not overlap `input`.
+//
+// # Safety
+// `law` and `input` must be null or readable, `out` null or writable,
+// for one struct each.
+int32_t hfdem_facet_f64(const struct HfdemLawF64 *law,
+                        int32_t rule,
+                        const struct HfdemFacetInF64 *input,
+                        struct HfdemFacetOutF64 *out);
+
+// Single-precision twin of [`hfdem_facet_f64`].
+//
+// # Safety
+// As [`hfdem_facet_f64`].
+int32_t hfdem_facet_f32(const struct HfdemLawF32 *law,
+                        int32_t rule,
+                        const struct HfdemFacetInF32 *input,
+                        struct HfdemFacetOutF32 *out);
 
 // Eq. (8) strengths (MPa) of `n` facets numbered `first`, `first + 1`,
 // ...: `strength[i]` is facet `first + i`'s, drawn by inverse transform

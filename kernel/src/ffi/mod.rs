@@ -42,11 +42,13 @@
 //! functions (`entry_points`), and behind them the property checks
 //! (`props`), the error message writer (`message`), the checked strided
 //! arrays of a block (`strided`) and the integration of a block
-//! (`integrate`); the Eq. (8) strengths of facets (`strengths`).
+//! (`integrate`); the Eq. (8) strengths of facets (`strengths`) and the
+//! six-node facet element (`facet`).
 #![allow(unsafe_code)]
 
 mod c_types;
 mod entry_points;
+mod facet;
 mod integrate;
 mod message;
 mod props;
@@ -61,6 +63,10 @@ pub use entry_points::{
     hfdem_error_message, hfdem_integrate_f32, hfdem_integrate_f64, hfdem_law_init_f32, hfdem_law_init_f64,
     hfdem_nprops, hfdem_nstatev, hfdem_stable_step_f32, hfdem_stable_step_f64, hfdem_strength_limit_f32,
     hfdem_strength_limit_f64, hfdem_version,
+};
+pub use facet::{
+    HFDEM_RULE_GAUSS, HFDEM_RULE_NODAL, HfdemFacetInF32, HfdemFacetInF64, HfdemFacetOutF32, HfdemFacetOutF64,
+    hfdem_facet_f32, hfdem_facet_f64,
 };
 pub use strengths::hfdem_facet_strengths;
 
