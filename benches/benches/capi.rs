@@ -147,7 +147,11 @@ prec!(
 );
 
 fn bench_precision<T: Prec>(c: &mut Criterion, name: &str) {
-    let law = CohesiveLaw::<T>::new(LawParams::PAPER.cast(), Softening::Linear).unwrap();
+    // Opaque parameters, as a host's (and the C path's) are: a law built
+    // from constants would let the compiler fold its mode-mix criterion
+    // into the Rust loop (measured: 127.5 against 143.3 instructions per
+    // point) and flatter the baseline.
+    let law = CohesiveLaw::<T>::new(black_box(LawParams::PAPER.cast()), Softening::Linear).unwrap();
     let claw = T::law();
     let integrate = black_box(T::integrate());
     let mut group = c.benchmark_group(format!("capi_{name}"));

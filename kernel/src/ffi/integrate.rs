@@ -1,7 +1,8 @@
 //! The integration of a block of points behind `hfdem_integrate_*`: the
 //! law and the arrays checked, then every point updated.
 
-use crate::law::{CohesiveLaw, CohesiveState, Opening, PointStatus};
+use crate::block::{BlockInput, BlockOutput, integrate_block};
+use crate::law::{CohesiveLaw, CohesiveState, Opening, PointStatus, Traction};
 use crate::real::Real;
 
 use super::c_types::HfdemReport;
@@ -72,12 +73,59 @@ unsafe fn prepare<L: Copy, B: Copy, T: Real>(
     Ok((law, view))
 }
 
+/// The contiguous fast path: the arrays as slices of the kernel's structs
+/// (`Opening`, `CohesiveState`, `Traction` are `repr(C)` triples of `T`)
+/// through the Rust `integrate_block`, bit for bit the strided loop.
+/// Not inlined: compiled on its own, the loop takes 147.9 instructions per
+/// point (callgrind, f64, 4096 points, half softening) against 176.3 when
+/// inlined beside the strided loop, and the Rust call's 143.3.
+///
+/// # Safety
+/// `view` passed [`View::check`] and [`View::contiguous`], and the
+/// caller's arrays satisfy the contract of [`hfdem_integrate_f64`].
+#[inline(never)]
+unsafe fn run_slices<T: Real>(law: &CohesiveLaw<T>, view: &View<T>, report: &mut HfdemReport) {
+    let n = view.n;
+    // SAFETY (this block): each pointer is non-null, aligned for `T` (so
+    // for the repr(C) triples of `T`), valid for the checked extent of `n`
+    // points, and the written arrays overlap nothing else.
+    let (input, output) = unsafe {
+        (
+            BlockInput {
+                strength: core::slice::from_raw_parts(view.strength.data, n),
+                opening: core::slice::from_raw_parts(view.opening.data.cast::<Opening<T>>(), n),
+                old: core::slice::from_raw_parts(view.old.data.cast::<CohesiveState<T>>(), n),
+            },
+            BlockOutput {
+                new: core::slice::from_raw_parts_mut(view.new.data.cast::<CohesiveState<T>>(), n),
+                traction: core::slice::from_raw_parts_mut(view.traction.data.cast::<Traction<T>>(), n),
+            },
+        )
+    };
+    // The slices have n elements each: `Length` cannot occur.
+    if let Ok(r) = integrate_block(law, input, output) {
+        report.n_ok += r.ok;
+        report.n_non_finite += r.non_finite;
+        report.n_invalid_strength += r.invalid_strength;
+        report.n_failed += r.failed;
+        if let Some(first) = r.first_rejected {
+            report.first_rejected = first as i64;
+        }
+    }
+}
+
 /// Integrates every point of a checked view.
 ///
 /// # Safety
 /// `view` passed [`View::check`] and the caller's arrays satisfy the
 /// contract of [`hfdem_integrate_f64`].
 unsafe fn run<T: Real>(law: &CohesiveLaw<T>, view: &View<T>, report: &mut HfdemReport) {
+    if view.n > 0 && view.contiguous() {
+        // SAFETY: the arrays are contiguous, checked and non-overlapping
+        // where written (`View::contiguous`).
+        unsafe { run_slices(law, view, report) };
+        return;
+    }
     // Counted in a local, so that the writes through the caller's raw
     // pointers cannot force it through memory on every point.
     let mut local = *report;

@@ -104,6 +104,39 @@ fn check<E>(data: *const E, point: usize, comp: usize, n: usize, ncomp: usize) -
 }
 
 impl<T> View<T> {
+    /// True if the block is the contiguous array-of-structs layout that
+    /// the Rust `integrate_block` takes as slices: one strength per point
+    /// (stride 1), openings, states and tractions `a[3 p + c]`, no
+    /// optional output, and the arrays written (new state, traction)
+    /// overlapping no other array. Only for a checked view with `n > 0`.
+    pub(super) fn contiguous(&self) -> bool {
+        let aos = |point: usize, comp: usize| point == 3 && comp == 1;
+        let layout = self.strength.point == 1
+            && aos(self.opening.point, self.opening.comp)
+            && aos(self.old.point, self.old.comp)
+            && aos(self.new.point, self.new.comp)
+            && aos(self.traction.point, self.traction.comp)
+            && self.failed.data.is_null()
+            && self.dissipated.data.is_null()
+            && self.dt_factor.data.is_null();
+        if !layout {
+            return false;
+        }
+        // Byte ranges; `check` bounded each within the address space.
+        let size = core::mem::size_of::<T>();
+        let span = |p: usize, len: usize| (p, p + len * size);
+        let n = self.n;
+        let reads = [
+            span(self.strength.data as usize, n),
+            span(self.opening.data as usize, 3 * n),
+            span(self.old.data as usize, 3 * n),
+        ];
+        let new = span(self.new.data as usize, 3 * n);
+        let traction = span(self.traction.data as usize, 3 * n);
+        let apart = |a: (usize, usize), b: (usize, usize)| a.1 <= b.0 || b.1 <= a.0;
+        reads.iter().all(|r| apart(*r, new) && apart(*r, traction)) && apart(new, traction)
+    }
+
     /// Validates every array before any is touched.
     pub(super) fn check(&self) -> Result<(), i32> {
         let n = self.n;
