@@ -13,7 +13,7 @@ use super::plan::{PLAN, Plan, read_plan};
 use super::record::{Measures, Record};
 use super::shard::Shard;
 use super::spec::RunSpec;
-use super::store::{collect, json, read_record, write_record};
+use super::store::{collect, json, read_record, scene_key, write_record};
 use crate::Error;
 use crate::run::{Quiet, run};
 
@@ -85,6 +85,7 @@ fn run_one(spec: &RunSpec) -> Result<Record, Error> {
         measures,
         error,
         curve,
+        scene_key: Some(scene_key(&spec.scene)),
     })
 }
 
@@ -137,7 +138,7 @@ pub fn execute(plan: &Plan, dir: &Path, how: Execute) -> Result<(Vec<Option<Reco
             ex.other_shards += 1;
         } else if !how.only.is_empty() && !how.only.contains(&spec.id) {
             ex.left_out += 1;
-        } else if read_record(dir, &spec.id).is_some() {
+        } else if read_record(dir, spec).is_some() {
             ex.skipped += 1;
         } else {
             pending.push(spec);

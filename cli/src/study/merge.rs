@@ -43,10 +43,10 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<(Plan, Vec<Option<Record>>,
     std::fs::create_dir_all(out).map_err(|e| Error::io(out, e))?;
     let specs = plan.specs(out)?;
     for spec in &specs {
-        if read_record(out, &spec.id).is_some() {
+        if read_record(out, spec).is_some() {
             continue;
         }
-        if let Some(d) = dirs.iter().find(|d| read_record(d, &spec.id).is_some()) {
+        if let Some(d) = dirs.iter().find(|d| read_record(d, spec).is_some()) {
             copy_dir(&d.join("runs").join(&spec.id), &out.join("runs").join(&spec.id))?;
         }
     }

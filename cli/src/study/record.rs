@@ -183,6 +183,11 @@ pub struct Record {
     pub error: Option<String>,
     /// The stress-strain curve: (strain, stress in MPa) per row.
     pub curve: Vec<[f64; 2]>,
+    /// The key of the scene the run ran ([`super::store::scene_key`]),
+    /// so that a resumed study reruns a record made for another scene;
+    /// absent in records written before keys were kept.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub scene_key: Option<String>,
 }
 
 impl Record {

@@ -484,6 +484,7 @@ mod tests {
                         measures: Some(m),
                         error: None,
                         curve: Vec::new(),
+                        scene_key: None,
                     }
                 })
             })

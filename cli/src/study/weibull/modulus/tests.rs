@@ -128,6 +128,7 @@ fn analyse_reads_curves_and_csv_works() {
         measures: Some(m.clone()),
         error: None,
         curve: bent(),
+        scene_key: None,
     };
     let specs = [spec("m0-9-case2-s1"), spec("m0-9-case2-s2"), spec("failed")];
     let failed = Record {
