@@ -100,8 +100,10 @@ mod tests {
         write_record(&dir, &record).unwrap();
         assert_eq!(read_record(&dir, &a), Some(record.clone()));
         // Where the outputs go and how many threads: the same results.
-        let mut same = Scene::default();
-        same.threads = 2;
+        let mut same = Scene {
+            threads: 2,
+            ..Scene::default()
+        };
         same.output.dir = "elsewhere".into();
         assert!(read_record(&dir, &spec(same)).is_some());
         // A changed physical input: rerun.
