@@ -34,9 +34,14 @@ pub struct RunArgs {
     /// Output folder.
     #[arg(long)]
     pub out: Option<PathBuf>,
-    /// Worker threads (0: all cores).
+    /// Worker threads (0: all cores); more than the machine's cores are
+    /// refused unless `--oversubscribe`.
     #[arg(long)]
     pub threads: Option<usize>,
+    /// Allow more worker threads than available cores (they spin for
+    /// work, so they fight for the cores: slower, not faster).
+    #[arg(long)]
+    pub oversubscribe: bool,
     /// Scalar type of the explicit loop's element arithmetic.
     #[arg(long, value_enum)]
     pub precision: Option<Precision>,
@@ -174,6 +179,23 @@ fn insertion_text(i: &crate::solver::extrinsic::InsertionReport, s: &Summary) ->
     )
 }
 
+/// Refuses `requested` worker threads above the `cores` available unless
+/// `oversubscribe`: the loop's workers spin while they wait for each
+/// other, so extra threads only take cores from the ones doing the work.
+pub fn check_threads(requested: usize, cores: usize, oversubscribe: bool) -> Result<(), Error> {
+    if requested > cores && !oversubscribe {
+        return Err(Error::InvalidValue {
+            field: "threads".into(),
+            reason: format!(
+                "{requested} threads on {cores} available cores: the loop's workers spin while they \
+                 wait, so threads beyond the cores make it slower; give at most {cores} (0: all), \
+                 or --oversubscribe"
+            ),
+        });
+    }
+    Ok(())
+}
+
 /// Runs `hfdem run`.
 pub fn execute(args: &RunArgs) -> Result<(), Error> {
     let scene = scene(args)?;
@@ -181,6 +203,8 @@ pub fn execute(args: &RunArgs) -> Result<(), Error> {
         print!("{}", toml::to_string(&scene).unwrap_or_default());
         return Ok(());
     }
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    check_threads(scene.threads, cores, args.oversubscribe)?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(scene.threads)
         .build()
@@ -223,4 +247,21 @@ pub fn execute(args: &RunArgs) -> Result<(), Error> {
     }
     println!("results in {}", scene.output.dir.display());
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn threads_above_the_cores_are_refused_naming_the_limit_works() {
+        assert!(check_threads(0, 2, false).is_ok(), "0 means all cores");
+        assert!(check_threads(2, 2, false).is_ok());
+        let e = check_threads(100_000, 2, false).unwrap_err().to_string();
+        assert!(
+            e.contains("threads") && e.contains("at most 2") && e.contains("--oversubscribe"),
+            "{e}"
+        );
+        assert!(check_threads(3, 2, true).is_ok());
+    }
 }

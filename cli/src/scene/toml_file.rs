@@ -106,6 +106,8 @@ mod tests {
             ("[material]\nyoungs_modulus = -1.0\n", "material.youngs_modulus"),
             ("[mesh]\nh = 3.0\n", "mesh.h"),
             ("[loading]\nvelocity = nan\n", "loading.velocity"),
+            ("[loading]\nvelocity = 1e30\n", "loading.velocity"),
+            ("[loading]\nvelocity = -1e6\n", "loading.velocity"),
             ("[time]\nsafety = 1.5\n", "time.safety"),
             ("[time]\nmass_scaling = 0.0\n", "time.mass_scaling"),
             ("[loading]\nfast_velocity = -5.0\n", "loading.fast_velocity"),

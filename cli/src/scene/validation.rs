@@ -111,6 +111,26 @@ impl Scene {
                 format!("{} must be finite and non-zero", l.velocity),
             ));
         }
+        // A drive at a tenth of the bar wave speed c = sqrt(E / rho) sends a
+        // stress wave of 0.1 E into the specimen (rho c v): no tension test,
+        // and far above the rates any study here runs (2.5e5 mm/s at most,
+        // 0.027 c with Table 1).
+        let wave_speed = (m.youngs_modulus / m.density).sqrt();
+        for (field, v) in [
+            ("loading.velocity", l.velocity),
+            ("loading.fast_velocity", l.fast_velocity),
+        ] {
+            if v.abs() >= 0.1 * wave_speed {
+                return Err(invalid(
+                    field,
+                    format!(
+                        "{v} mm/s is not small against the bar wave speed sqrt(E / rho) = {wave_speed:.4e} mm/s: \
+                         keep |v| below 0.1 x that, {:.4e} mm/s",
+                        0.1 * wave_speed
+                    ),
+                ));
+            }
+        }
         if !(l.ramp_time.is_finite() && l.ramp_time >= 0.0) {
             return Err(invalid("loading.ramp_time", "must be finite and >= 0"));
         }
