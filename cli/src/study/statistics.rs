@@ -93,11 +93,23 @@ impl Change {
     /// How the change compares with its scatter, in words (`unit`: of the
     /// means, e.g. "MPa").
     pub fn resolution(&self, unit: &str) -> String {
+        // One decimal, or three significant digits below 0.05 (a scatter
+        // of 0.004 GPa is not "0.0").
+        let short = |x: f64| {
+            if x == 0.0 || x.abs() >= 0.05 {
+                format!("{x:.1}")
+            } else {
+                format!("{x:.2e}")
+            }
+        };
         match self.two_se {
             Some(e) if self.diff().abs() > e => {
-                format!("beyond twice its standard error, {e:.1} {unit}")
+                format!("beyond twice its standard error, {} {unit}", short(e))
             }
-            Some(e) => format!("within twice its standard error, {e:.1} {unit}: not resolved"),
+            Some(e) => format!(
+                "within twice its standard error, {} {unit}: not resolved",
+                short(e)
+            ),
             None => "a single realization: its scatter is unknown".into(),
         }
     }
