@@ -78,8 +78,23 @@ pub fn rows_csv(rows: &[Row]) -> String {
 pub fn write_text(dir: &Path, name: &str, text: &str) -> Result<PathBuf, Error> {
     std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
     let path = dir.join(name);
-    std::fs::write(&path, text).map_err(|e| Error::io(&path, e))?;
+    write_atomic(&path, text.as_bytes())?;
     Ok(path)
+}
+
+/// Writes `bytes` to `path` atomically: a temporary file beside it,
+/// flushed to disk, then renamed over `path`, so that a killed process
+/// leaves either the old file or the new one, never half of one.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), Error> {
+    use std::io::Write;
+    let mut tmp = path.as_os_str().to_owned();
+    tmp.push(".tmp");
+    let tmp = PathBuf::from(tmp);
+    let mut file = std::fs::File::create(&tmp).map_err(|e| Error::io(&tmp, e))?;
+    file.write_all(bytes).map_err(|e| Error::io(&tmp, e))?;
+    file.sync_all().map_err(|e| Error::io(&tmp, e))?;
+    drop(file);
+    std::fs::rename(&tmp, path).map_err(|e| Error::io(path, e))
 }
 
 /// A curve for [`plot_curves`]: label and (x, y) points.
@@ -225,6 +240,20 @@ pub fn fit_modulus(rows: &[Row], peak_index: usize, peak: f64, lo: f64, hi: f64)
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn write_atomic_replaces_whole_and_leaves_no_temporary_works() {
+        let dir = std::env::temp_dir().join(format!("hfdem-atomic-{}", std::process::id()));
+        let path = write_text(&dir, "summary.json", "{\"a\": 1}").unwrap();
+        write_text(&dir, "summary.json", "{\"a\": 2}").unwrap();
+        assert_eq!(std::fs::read_to_string(&path).unwrap(), "{\"a\": 2}");
+        let names: Vec<_> = std::fs::read_dir(&dir)
+            .unwrap()
+            .map(|e| e.unwrap().file_name())
+            .collect();
+        assert_eq!(names, ["summary.json"], "no temporary file left");
+        let _ = std::fs::remove_dir_all(&dir);
+    }
 
     #[test]
     fn fit_modulus_works() {

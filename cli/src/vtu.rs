@@ -14,7 +14,6 @@
 //! ```
 
 use std::fmt::Write as _;
-use std::io::Write;
 use std::path::Path;
 
 use crate::Error;
@@ -244,7 +243,7 @@ impl<'a> Vtu<'a> {
     /// Writes the grid to `path`.
     pub fn write(&self, path: &Path, enc: Encoding) -> Result<(), Error> {
         let s = self.to_xml(enc)?;
-        std::fs::write(path, s).map_err(|e| Error::io(path, e))
+        crate::output::write_atomic(path, s.as_bytes())
     }
 }
 
@@ -262,8 +261,7 @@ pub fn write_pvd(path: &Path, snapshots: &[(f64, &str)]) -> Result<(), Error> {
         );
     }
     s.push_str("  </Collection>\n</VTKFile>\n");
-    let mut file = std::fs::File::create(path).map_err(|e| Error::io(path, e))?;
-    file.write_all(s.as_bytes()).map_err(|e| Error::io(path, e))
+    crate::output::write_atomic(path, s.as_bytes())
 }
 
 #[cfg(test)]

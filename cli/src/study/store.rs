@@ -54,10 +54,8 @@ pub fn read_record(dir: &Path, spec: &RunSpec) -> Option<Record> {
 pub(super) fn write_record(dir: &Path, record: &Record) -> Result<(), Error> {
     let run_dir = dir.join("runs").join(&record.id);
     std::fs::create_dir_all(&run_dir).map_err(|e| Error::io(&run_dir, e))?;
-    let tmp = run_dir.join("result.json.tmp");
-    std::fs::write(&tmp, json(&tmp, record)?).map_err(|e| Error::io(&tmp, e))?;
     let path = run_dir.join(RESULT);
-    std::fs::rename(&tmp, &path).map_err(|e| Error::io(&path, e))
+    crate::output::write_atomic(&path, json(&path, record)?.as_bytes())
 }
 
 /// The records of `specs` present in `dir` (and made for their scenes), in
