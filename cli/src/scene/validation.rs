@@ -20,6 +20,42 @@ fn positive(field: &str, x: f64) -> Result<(), Error> {
     }
 }
 
+/// Finite `x` in `[lo, hi]` (`unit` for the message): the range of the
+/// materials and specimens the code is for, so that absurd but finite
+/// values are refused before they overflow or underflow in the set-up.
+fn in_range(field: &str, x: f64, lo: f64, hi: f64, unit: &str) -> Result<(), Error> {
+    if x.is_finite() && (lo..=hi).contains(&x) {
+        Ok(())
+    } else {
+        Err(invalid(
+            field,
+            format!("{x} {unit} is outside [{lo:e}, {hi:e}] {unit}"),
+        ))
+    }
+}
+
+/// Specimen sides (mm): 0.1 um to 10 m.
+pub const LENGTH_RANGE: (f64, f64) = (1e-4, 1e4);
+/// Young's modulus (MPa): 1 kPa to 10 TPa.
+pub const MODULUS_RANGE: (f64, f64) = (1e-3, 1e7);
+/// Density (t/mm^3): 1e-3 to 1e6 kg/m^3.
+pub const DENSITY_RANGE: (f64, f64) = (1e-15, 1e-6);
+/// Tets per mm^3 of an unstructured box mesh of cell size h: a regular
+/// tet of edge h has volume h^3 / (6 sqrt 2), so about 8.5 / h^3.
+pub const TETS_PER_CELL_VOLUME: f64 = 8.5;
+/// Bytes per tet of a fully cohesive model and its set-up (measured:
+/// 1.6 kB per tet for the model alone on Case 1; the mesher and the
+/// insertion hold more while they run), for the up-front memory check.
+pub const BYTES_PER_TET: f64 = 4096.0;
+
+/// Available memory (bytes) as Linux reports it, if it does.
+fn available_memory() -> Option<f64> {
+    let text = std::fs::read_to_string("/proc/meminfo").ok()?;
+    let line = text.lines().find(|l| l.starts_with("MemAvailable:"))?;
+    let kb: f64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kb * 1024.0)
+}
+
 /// The most flaws a specimen may expect (`lambda V`): beyond it the flaw
 /// model's set-up would take minutes and memory for nothing a mesh can
 /// resolve.
@@ -59,9 +95,10 @@ impl Scene {
     /// Rejects impossible values, naming the field.
     pub fn validate(&self) -> Result<(), Error> {
         let s = &self.specimen;
-        positive("specimen.lx", s.lx)?;
-        positive("specimen.ly", s.ly)?;
-        positive("specimen.lz", s.lz)?;
+        let (lo, hi) = LENGTH_RANGE;
+        in_range("specimen.lx", s.lx, lo, hi, "mm")?;
+        in_range("specimen.ly", s.ly, lo, hi, "mm")?;
+        in_range("specimen.lz", s.lz, lo, hi, "mm")?;
         if self.mesh.file.is_none() {
             if let Some(h) = self.mesh.h {
                 positive("mesh.h", h)?;
@@ -69,6 +106,27 @@ impl Scene {
                     return Err(invalid(
                         "mesh.h",
                         format!("{h} mm is larger than the specimen's smallest side"),
+                    ));
+                }
+                let tets = TETS_PER_CELL_VOLUME * s.lx * s.ly * s.lz / (h * h * h);
+                // Node ids are u32: each tet owns its 4 nodes once split.
+                if tets * 4.0 > f64::from(u32::MAX) {
+                    return Err(invalid(
+                        "mesh.h",
+                        format!("{h} mm gives about {tets:.3e} tets, beyond the 2^32 node ids of the model"),
+                    ));
+                }
+                if let Some(free) = available_memory()
+                    && tets * BYTES_PER_TET > free
+                {
+                    return Err(invalid(
+                        "mesh.h",
+                        format!(
+                            "{h} mm gives about {tets:.3e} tets, about {:.1} GB at {BYTES_PER_TET} bytes per tet, \
+                             more than the {:.1} GB available",
+                            tets * BYTES_PER_TET / 1e9,
+                            free / 1e9
+                        ),
                     ));
                 }
             } else if !(1..=4).contains(&self.mesh.case) {
@@ -79,8 +137,20 @@ impl Scene {
             }
         }
         let m = &self.material;
-        positive("material.youngs_modulus", m.youngs_modulus)?;
-        positive("material.density", m.density)?;
+        in_range(
+            "material.youngs_modulus",
+            m.youngs_modulus,
+            MODULUS_RANGE.0,
+            MODULUS_RANGE.1,
+            "MPa",
+        )?;
+        in_range(
+            "material.density",
+            m.density,
+            DENSITY_RANGE.0,
+            DENSITY_RANGE.1,
+            "t/mm^3",
+        )?;
         if !(m.poisson_ratio > -1.0 && m.poisson_ratio < 0.5) {
             return Err(invalid(
                 "material.poisson_ratio",
