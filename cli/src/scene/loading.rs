@@ -64,6 +64,14 @@ impl InitialVelocity {
         *self == InitialVelocity::Rest
     }
 
+    /// How a report describes it.
+    pub fn describe(self) -> &'static str {
+        match self {
+            InitialVelocity::Rest => "at rest",
+            InitialVelocity::Linear => "linear in z, no start-up wave",
+        }
+    }
+
     /// The name in a scene file (`rest`, `linear`).
     pub fn name(self) -> &'static str {
         match self {

@@ -10,7 +10,7 @@ use super::flaw_law::flaw_law;
 use super::plan::{ConvergenceStudy, Planned};
 use super::rate::{rate_pairs, rate_section};
 use super::table::{Row, standard_error};
-use crate::scene::{InitialVelocity, Scene};
+use crate::scene::Scene;
 use crate::study::record::Record;
 use crate::study::report::report_header;
 use crate::study::statistics::Moments;
@@ -203,10 +203,7 @@ impl ConvergenceStudy {
             "Scene: v0 = {} mm/s (ramp {} s, initial velocity {}), m0 = {}, m_a = {} (the `paper` model; `weakest-link` uses m_a = +m0), sigma_0 = {} MPa, A0 = {} mm^2, flaw model V0 = {} mm^3 and sigma_i/sigma_0 = {}, K1 = {} N/mm^3, G1c = {} N/mm, time step {:?} x {}, end strain {}; {} realization(s) on the Table 2 cases and {} on the fine meshes, seeds from {}.\n",
             b.loading.velocity,
             b.loading.ramp_time,
-            match b.loading.initial {
-                InitialVelocity::Rest => "at rest",
-                InitialVelocity::Linear => "linear in z, no start-up wave",
-            },
+            b.loading.initial.describe(),
             b.weibull.modulus,
             b.weibull.area_modulus,
             b.weibull.scale,

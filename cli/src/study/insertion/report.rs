@@ -104,9 +104,10 @@ impl InsertionStudy {
         let conforming_end = b.loading.end_strain.min(CONFORMING_END_STRAIN);
         let _ = writeln!(
             out,
-            "Scene: v0 = {} mm/s (ramp {} s), m0 = {}, m_a = {}, sigma_0 = {} MPa, A0 = {} mm^2, time step {:?} x {}, {:?} cohesive integration, {:?} softening, {} realization(s) (seeds from {}), end strain {} (conforming runs: {conforming_end}).\n",
+            "Scene: v0 = {} mm/s (ramp {} s, initial velocity {}), m0 = {}, m_a = {}, sigma_0 = {} MPa, A0 = {} mm^2, time step {:?} x {}, {:?} cohesive integration, {:?} softening, {} realization(s) (seeds from {}), end strain {} (conforming runs: {conforming_end}).\n",
             b.loading.velocity,
             b.loading.ramp_time,
+            b.loading.initial.describe(),
             b.weibull.modulus,
             b.weibull.area_modulus,
             b.weibull.scale,

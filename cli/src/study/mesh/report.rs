@@ -108,9 +108,10 @@ impl MeshStudy {
         let mut out = report_header("Mesh study (Section 3.1, Figures 3 and 4)", specs, records);
         let _ = writeln!(
             out,
-            "Scene: v0 = {} mm/s (ramp {} s), m0 = {}, sigma_0 = {} MPa, A0 = {} mm^2, time step {:?} x {}, {:?} cohesive integration, {} realizations (seeds from {}), end strain {}.\n",
+            "Scene: v0 = {} mm/s (ramp {} s, initial velocity {}), m0 = {}, sigma_0 = {} MPa, A0 = {} mm^2, time step {:?} x {}, {:?} cohesive integration, {} realizations (seeds from {}), end strain {}.\n",
             b.loading.velocity,
             b.loading.ramp_time,
+            b.loading.initial.describe(),
             b.weibull.modulus,
             b.weibull.scale,
             b.weibull.ref_area,

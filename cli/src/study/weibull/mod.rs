@@ -283,10 +283,11 @@ impl WeibullStudy {
         let mut out = report_header("Weibull study (Section 3.2, Figures 5 and 6)", specs, records);
         let _ = writeln!(
             out,
-            "Scene: Case {} mesh, v0 = {} mm/s (ramp {} s), m_a = {}, sigma_0 = {} MPa, A0 = {} mm^2, time step {:?} x {}, {} realizations (seeds from {}), end strain {}.\n",
+            "Scene: Case {} mesh, v0 = {} mm/s (ramp {} s, initial velocity {}), m_a = {}, sigma_0 = {} MPa, A0 = {} mm^2, time step {:?} x {}, {} realizations (seeds from {}), end strain {}.\n",
             self.case,
             b.loading.velocity,
             b.loading.ramp_time,
+            b.loading.initial.describe(),
             b.weibull.area_modulus,
             b.weibull.scale,
             b.weibull.ref_area,
