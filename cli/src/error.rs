@@ -60,6 +60,15 @@ pub enum Error {
         /// Diagnostic.
         reason: String,
     },
+    /// A checkpoint that cannot be used: truncated, corrupt, of another
+    /// format version or of another scene.
+    #[error("checkpoint {path}: {reason}")]
+    Checkpoint {
+        /// The checkpoint file.
+        path: PathBuf,
+        /// What is wrong with it.
+        reason: String,
+    },
     /// Reading or writing a file failed.
     #[error("{path}: {source}")]
     Io {

@@ -8,6 +8,7 @@
 
 pub mod allocator;
 pub mod bench_command;
+pub mod checkpoint;
 pub mod disjoint_sets;
 pub mod drive;
 pub mod error;

@@ -7,7 +7,7 @@ use std::time::Duration;
 use indicatif::{ProgressBar, ProgressStyle};
 
 use crate::Error;
-use crate::run::{Progress, Quiet, Summary, run};
+use crate::run::{Progress, Quiet, Summary, continue_run, run};
 use crate::scene::{Precision, Scene};
 
 /// Options of `hfdem run`; flags override the scene's fields.
@@ -48,6 +48,13 @@ pub struct RunArgs {
     /// Print the built-in default scene as TOML and exit.
     #[arg(long)]
     pub print_scene: bool,
+    /// Resume the run in this output folder from its newest usable
+    /// checkpoint (written with `output.checkpoint_every`); only
+    /// `--threads`, `--oversubscribe` and `--quiet` go with it.
+    #[arg(long, value_name = "DIR", conflicts_with_all = [
+        "scene", "case", "seed", "m0", "v0", "mesh", "out", "precision", "print_scene"
+    ])]
+    pub resume: Option<PathBuf>,
     /// No progress bar, only the summary line.
     #[arg(long, short)]
     pub quiet: bool,
@@ -198,7 +205,19 @@ pub fn check_threads(requested: usize, cores: usize, oversubscribe: bool) -> Res
 
 /// Runs `hfdem run`.
 pub fn execute(args: &RunArgs) -> Result<(), Error> {
-    let scene = scene(args)?;
+    let (scene, mut checkpoint) = match &args.resume {
+        Some(dir) => {
+            let (file, mut scene) = crate::run::latest_checkpoint(dir)?;
+            scene.output.dir = dir.clone();
+            if let Some(t) = args.threads {
+                scene.threads = t;
+            }
+            scene.validate()?;
+            eprintln!("resuming {} from {}", dir.display(), file.path.display());
+            (scene, Some(file))
+        }
+        None => (scene(args)?, None),
+    };
     if args.print_scene {
         print!("{}", toml::to_string(&scene).unwrap_or_default());
         return Ok(());
@@ -213,8 +232,12 @@ pub fn execute(args: &RunArgs) -> Result<(), Error> {
             reason: e.to_string(),
         })?;
     let result = pool.install(|| {
+        let mut go = |p: &mut dyn Progress| match checkpoint.take() {
+            Some(file) => continue_run(&scene, file, p, true),
+            None => run(&scene, p, true),
+        };
         if args.quiet {
-            run(&scene, &mut Quiet, true)
+            go(&mut Quiet)
         } else {
             let expected = 1.2 * scene.onset_strain();
             let bar = ProgressBar::new((expected * 1e6) as u64);
@@ -225,7 +248,7 @@ pub fn execute(args: &RunArgs) -> Result<(), Error> {
             );
             bar.enable_steady_tick(Duration::from_millis(500));
             let mut p = Bar { bar, expected };
-            let r = run(&scene, &mut p, true);
+            let r = go(&mut p);
             p.bar.finish_and_clear();
             r
         }

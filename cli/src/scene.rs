@@ -34,7 +34,7 @@ pub use flaws::{FlawScene, StrengthModel};
 pub use loading::{Ends, InitialVelocity, Loading};
 pub use material::Material;
 pub use mesh::MeshScene;
-pub use output::OutputScene;
+pub use output::{CheckpointEvery, OutputScene};
 pub use precision::Precision;
 pub use specimen::Specimen;
 pub use time::{StepRule, TimeScene};

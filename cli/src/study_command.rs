@@ -9,7 +9,7 @@
 use std::path::PathBuf;
 
 use crate::Error;
-use crate::scene::{InitialVelocity, Scene};
+use crate::scene::{CheckpointEvery, InitialVelocity, Scene};
 use crate::study::convergence::{ConvergenceStudy, Law, Model, Pair, STUDY_INITIAL, STUDY_VELOCITY};
 use crate::study::insertion::InsertionStudy;
 use crate::study::mesh::MeshStudy;
@@ -92,9 +92,25 @@ pub struct CommonArgs {
     /// Parallel runs (0: all cores); each run is single-threaded.
     #[arg(long, default_value_t = 0)]
     pub jobs: usize,
+    /// Each run writes checkpoints this often (steps, e.g. `20000`, or wall
+    /// seconds, e.g. `600s`) into its folder, and a run killed with the
+    /// study resumes from its newest usable one when the study is run
+    /// again (runs with extrinsic insertion have none yet).
+    #[arg(long, value_parser = parse_checkpoint_every)]
+    pub checkpoint_every: Option<CheckpointEvery>,
     /// No progress bar.
     #[arg(long, short)]
     pub quiet: bool,
+}
+
+/// `--checkpoint-every`: as `output.checkpoint_every` in a scene file.
+fn parse_checkpoint_every(text: &str) -> Result<CheckpointEvery, String> {
+    let t = text.trim();
+    let value = match t.parse::<u64>() {
+        Ok(n) => serde_json::Value::from(n),
+        Err(_) => serde_json::Value::from(t),
+    };
+    serde_json::from_value(value).map_err(|e| e.to_string())
 }
 
 /// Options of `hfdem study mesh`.
@@ -306,6 +322,7 @@ impl CommonArgs {
             only: self.only.clone(),
             jobs: self.jobs,
             quiet: self.quiet,
+            checkpoint_every: self.checkpoint_every,
         })
     }
 

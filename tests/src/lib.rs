@@ -5,3 +5,5 @@
 pub mod c_program;
 pub mod field;
 pub mod invariants;
+pub mod loop_input;
+pub mod scene_input;

@@ -40,3 +40,13 @@ fn sampler_corpus_replays() {
 fn extrinsic_law_corpus_replays() {
     replay("extrinsic_law", hfdem_tests::invariants::extrinsic_law);
 }
+
+#[test]
+fn scene_file_corpus_replays() {
+    replay("scene_file", hfdem_tests::scene_input::scene_file);
+}
+
+#[test]
+fn explicit_loop_corpus_replays() {
+    replay("explicit_loop", hfdem_tests::loop_input::explicit_loop);
+}

@@ -3,6 +3,7 @@
 
 use hfdem_kernel::Real;
 
+use super::checkpoints::Checkpoints;
 use super::monitor;
 use super::observer::{Needs, Observer};
 use super::state::StepState;
@@ -12,12 +13,14 @@ use crate::Error;
 use crate::solver::Model;
 
 /// Steps `model` until a stop criterion is met, feeding every step to the
-/// observers, then the final state.
+/// observers, then the final state; writes the `checkpoints` due on the
+/// way.
 pub fn explicit_loop<T: Real>(
     model: &mut Model<T>,
     stepper: &mut Stepper,
     criteria: &StopCriteria<'_>,
     observers: &mut [&mut dyn Observer<T>],
+    mut checkpoints: Option<&mut Checkpoints>,
 ) -> Result<StopReason, Error> {
     let stop = loop {
         let view = stepper.step(model, |state| needs(state, criteria, observers))?;
@@ -27,6 +30,9 @@ pub fn explicit_loop<T: Real>(
         }
         if let Some(stop) = criteria.met(&view) {
             break stop;
+        }
+        if let Some(c) = checkpoints.as_deref_mut() {
+            c.after_step(model, stepper, observers)?;
         }
     };
     let last = stepper.finish(model);

@@ -7,6 +7,8 @@ use serde::Serialize;
 use super::damage::count_damage;
 use super::observer::Needs;
 use super::state::StepState;
+use crate::Error;
+use crate::checkpoint::{Reader, Writer};
 use crate::drive::Drive;
 use crate::scene::{Ends, InitialVelocity};
 use crate::solver::Model;
@@ -106,6 +108,36 @@ impl Loading {
     /// Where the slow-down began, if it did.
     pub fn slow_down(&self) -> Option<SlowDown> {
         self.slow_down
+    }
+
+    /// Appends what the loading has learnt during the run (the slow-down)
+    /// to a checkpoint.
+    pub fn save(&self, w: &mut Writer) {
+        w.opt_f64(self.drive.slow_start());
+        w.bool(self.slow_down.is_some());
+        let s = self.slow_down.unwrap_or(SlowDown {
+            time: 0.0,
+            step: 0,
+            strain: 0.0,
+        });
+        w.f64(s.time);
+        w.u64(s.step);
+        w.f64(s.strain);
+    }
+
+    /// Restores what [`Loading::save`] wrote.
+    pub fn restore(&mut self, r: &mut Reader<'_>) -> Result<(), Error> {
+        if let Some(t) = r.opt_f64("slow-down start")? {
+            self.drive.damage_began(t);
+        }
+        let some = r.bool("slow-down")?;
+        let s = SlowDown {
+            time: r.f64("slow-down time")?,
+            step: r.u64("slow-down step")?,
+            strain: r.f64("slow-down strain")?,
+        };
+        self.slow_down = some.then_some(s);
+        Ok(())
     }
 
     /// What the next look for the first damage needs of the step just

@@ -7,6 +7,7 @@
 //! the crack and fragment statistics (`fracture.rs`) and the progress
 //! report (`progress.rs`). What the run reports is in [`Summary`].
 
+mod checkpoints;
 mod cracking;
 mod damage;
 mod explicit_loop;
@@ -25,6 +26,7 @@ mod summary;
 
 use hfdem_kernel::Real;
 
+pub use self::checkpoints::{CheckpointReport, FOLDER as CHECKPOINT_FOLDER, latest as latest_checkpoint};
 pub use self::cracking::Cracking;
 pub use self::fracture::{Fracture, fracture};
 pub use self::loading::{DAMAGE_CHECK, Loading, SlowDown};
@@ -37,6 +39,7 @@ pub use self::stop::StopReason;
 pub(crate) use self::summary::fixture::example as summary_example;
 pub use self::summary::{Crack, Summary};
 
+use self::checkpoints::Checkpoints;
 use self::damage::count_damage;
 use self::explicit_loop::explicit_loop;
 use self::observer::Observer;
@@ -69,6 +72,46 @@ pub struct RunResult {
 /// (unless `write` is false). The model is built and its time step
 /// chosen in f64, then the loop runs in `scene.precision`.
 pub fn run(scene: &Scene, progress: &mut dyn Progress, write: bool) -> Result<RunResult, Error> {
+    run_from(scene, progress, write, None)
+}
+
+/// Resumes the run whose output folder is `out_dir` from its newest
+/// usable checkpoint (`hfdem run --resume`), on `threads` worker threads
+/// if given (the results do not depend on them), and finishes it as
+/// [`run`] would have: the same curve, snapshots and summary (its timings
+/// and checkpoint report aside).
+pub fn resume(
+    out_dir: &std::path::Path,
+    threads: Option<usize>,
+    progress: &mut dyn Progress,
+    write: bool,
+) -> Result<RunResult, Error> {
+    let (file, mut scene) = checkpoints::latest(out_dir)?;
+    scene.output.dir = out_dir.to_path_buf();
+    if let Some(t) = threads {
+        scene.threads = t;
+    }
+    run_from(&scene, progress, write, Some(file))
+}
+
+/// Continues a run from a checkpoint already read ([`latest_checkpoint`])
+/// on its scene (whose output folder and threads the caller may have set).
+pub fn continue_run(
+    scene: &Scene,
+    file: crate::checkpoint::File,
+    progress: &mut dyn Progress,
+    write: bool,
+) -> Result<RunResult, Error> {
+    run_from(scene, progress, write, Some(file))
+}
+
+/// [`run`], from the start or from a checkpoint of the same scene.
+fn run_from(
+    scene: &Scene,
+    progress: &mut dyn Progress,
+    write: bool,
+    resume: Option<crate::checkpoint::File>,
+) -> Result<RunResult, Error> {
     scene.validate()?;
     let started = std::time::Instant::now();
     let mesh = scene_mesh(scene)?;
@@ -93,8 +136,8 @@ pub fn run(scene: &Scene, progress: &mut dyn Progress, write: bool) -> Result<Ru
         penalty,
     };
     match scene.precision {
-        Precision::F64 => simulate(scene, model, setup, progress, write),
-        Precision::F32 => simulate(scene, model.cast::<f32>()?, setup, progress, write),
+        Precision::F64 => simulate(scene, model, setup, progress, write, resume),
+        Precision::F32 => simulate(scene, model.cast::<f32>()?, setup, progress, write, resume),
     }
 }
 
@@ -106,6 +149,7 @@ fn simulate<T: Real>(
     setup: Setup,
     progress: &mut dyn Progress,
     write: bool,
+    resume: Option<crate::checkpoint::File>,
 ) -> Result<RunResult, Error> {
     let Setup {
         started,
@@ -141,13 +185,34 @@ fn simulate<T: Real>(
     let sample_strain = onset_strain / out.rows_per_onset_strain as f64;
     let cracking = extrinsic.map(|x| Cracking::new(x, scene.time.safety, scene.time.young_fraction));
     let mut stepper = Stepper::start(&mut model, loading, ts.dt, sample_strain, cracking);
-    let stop = {
+    let (stop, checkpoints) = {
         let mut observers: Vec<&mut dyn Observer<T>> = vec![&mut record];
         if let Some(s) = snapshots.as_mut() {
             observers.push(s);
         }
         observers.push(&mut reporter);
-        explicit_loop(&mut model, &mut stepper, &criteria, &mut observers)?
+        if let Some(file) = &resume {
+            let mut r = file.reader();
+            r.bytes("scene")?;
+            stepper.restore(&mut r)?;
+            model.restore_state(&mut r)?;
+            for o in observers.iter_mut() {
+                o.restore(&mut r)?;
+            }
+            r.end()?;
+        }
+        let mut checkpoints = match write {
+            true => Checkpoints::new(scene, stepper.state().step)?,
+            false => None,
+        };
+        let stop = explicit_loop(
+            &mut model,
+            &mut stepper,
+            &criteria,
+            &mut observers,
+            checkpoints.as_mut(),
+        )?;
+        (stop, checkpoints)
     };
 
     let rows = record.into_rows();
@@ -200,6 +265,7 @@ fn simulate<T: Real>(
         insertion: stepper.insertion(),
         final_dt: stepper.insertion().map(|_| stepper.dt()),
         penalty,
+        checkpoints: checkpoints.as_ref().map(Checkpoints::report),
     };
     if write {
         write_outputs(&out.dir, scene, &rows, &summary, &snapshots)?;
@@ -208,6 +274,9 @@ fn simulate<T: Real>(
             "fragments.csv",
             &crate::fragments::csv(&fracture.fragments),
         )?;
+        if let Some(c) = &checkpoints {
+            c.remove()?;
+        }
     }
     Ok(RunResult {
         rows,

@@ -7,6 +7,7 @@ use hfdem_kernel::Real;
 
 use super::state::StepState;
 use crate::Error;
+use crate::checkpoint::{Reader, Writer};
 use crate::solver::Model;
 
 /// What a step must keep for its observers.
@@ -82,6 +83,15 @@ pub trait Observer<T: Real> {
     /// Looks at the final state after the loop stopped (model and
     /// energies always present).
     fn finish(&mut self, _last: &StepView<'_, T>) -> Result<(), Error> {
+        Ok(())
+    }
+
+    /// Appends what this observer has gathered to a run's checkpoint
+    /// (nothing by default).
+    fn save(&self, _w: &mut Writer) {}
+
+    /// Restores what [`Observer::save`] wrote.
+    fn restore(&mut self, _r: &mut Reader<'_>) -> Result<(), Error> {
         Ok(())
     }
 }

@@ -8,6 +8,7 @@ use super::damage::count_damage;
 use super::observer::{Needs, Observer, StepView};
 use super::state::StepState;
 use crate::Error;
+use crate::checkpoint::{Reader, Writer};
 use crate::output::{EnergyRow, Row};
 use crate::solver::Model;
 
@@ -82,6 +83,60 @@ impl<T: Real> Observer<T> for StressStrain {
     fn finish(&mut self, last: &StepView<'_, T>) -> Result<(), Error> {
         if let Some(model) = last.model {
             self.push(last.state, model);
+        }
+        Ok(())
+    }
+
+    fn save(&self, w: &mut Writer) {
+        w.u64(self.rows.len() as u64);
+        for r in &self.rows {
+            w.u64(r.step);
+            w.f64(r.time);
+            w.f64(r.strain);
+            w.f64(r.stress);
+            w.f64(r.bottom_stress);
+            w.u64(r.damaged as u64);
+            w.u64(r.failed as u64);
+            w.bool(r.energy.is_some());
+            let e = r.energy.unwrap_or_default();
+            for x in [
+                e.external,
+                e.tets,
+                e.cohesive,
+                e.kinetic,
+                e.dissipated,
+                e.balance_error,
+            ] {
+                w.f64(x);
+            }
+        }
+    }
+
+    fn restore(&mut self, r: &mut Reader<'_>) -> Result<(), Error> {
+        let n = r.usize("curve rows")?;
+        self.rows.clear();
+        for _ in 0..n {
+            let mut row = Row {
+                step: r.u64("row step")?,
+                time: r.f64("row time")?,
+                strain: r.f64("row strain")?,
+                stress: r.f64("row stress")?,
+                bottom_stress: r.f64("row bottom stress")?,
+                damaged: r.usize("row damaged")?,
+                failed: r.usize("row failed")?,
+                energy: None,
+            };
+            let some = r.bool("row energy")?;
+            let e = EnergyRow {
+                external: r.f64("row external work")?,
+                tets: r.f64("row tet energy")?,
+                cohesive: r.f64("row cohesive energy")?,
+                kinetic: r.f64("row kinetic energy")?,
+                dissipated: r.f64("row dissipated energy")?,
+                balance_error: r.f64("row balance error")?,
+            };
+            row.energy = some.then_some(e);
+            self.rows.push(row);
         }
         Ok(())
     }

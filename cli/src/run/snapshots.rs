@@ -10,6 +10,7 @@ use super::damage::{fragment_labels, tet_damage};
 use super::observer::{Needs, Observer, StepView};
 use super::state::StepState;
 use crate::Error;
+use crate::checkpoint::{Reader, Writer};
 use crate::insertion::CohesiveMesh;
 use crate::solver::Model;
 use crate::vtu::{Encoding, Field, Vtu};
@@ -110,6 +111,33 @@ impl<T: Real> Observer<T> for Snapshots<'_> {
             Some(model) => self.take(last.state.time, model),
             None => Ok(()),
         }
+    }
+
+    /// The snapshots already written stay on disk: the checkpoint keeps
+    /// their list and what is due next.
+    fn save(&self, w: &mut Writer) {
+        w.f64(self.next);
+        w.bool(self.failure_taken);
+        w.u64(self.list.len() as u64);
+        for (t, name) in &self.list {
+            w.f64(*t);
+            w.bytes(name.as_bytes());
+        }
+    }
+
+    fn restore(&mut self, r: &mut Reader<'_>) -> Result<(), Error> {
+        self.next = r.f64("next snapshot")?;
+        self.failure_taken = r.bool("failure snapshot")?;
+        let n = r.usize("snapshots")?;
+        self.list.clear();
+        for _ in 0..n {
+            let t = r.f64("snapshot time")?;
+            let name = r.bytes("snapshot name")?;
+            let name =
+                String::from_utf8(name.to_vec()).map_err(|_| r.mismatch("snapshot name", "not UTF-8"))?;
+            self.list.push((t, name));
+        }
+        Ok(())
     }
 }
 

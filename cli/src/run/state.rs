@@ -1,6 +1,8 @@
 //! What the loop measures at each step: the state every observer,
 //! monitor and stop criterion reads, whatever it writes.
 
+use crate::Error;
+use crate::checkpoint::{Reader, Writer};
 use crate::solver::Energy;
 
 /// The largest stress of any step and where it was.
@@ -52,4 +54,69 @@ pub struct StepState {
     /// With `energy`: the largest of |work| and the total energy measured
     /// so far in the run, which the balance error is relative to.
     pub energy_scale: f64,
+}
+
+impl StepState {
+    /// Appends the state to a checkpoint.
+    pub fn save(&self, w: &mut Writer) {
+        w.u64(self.step);
+        w.f64(self.time);
+        w.f64(self.strain);
+        w.f64(self.reaction);
+        w.f64(self.stress);
+        w.f64(self.work);
+        w.bool(self.sampled);
+        w.u64(self.samples as u64);
+        w.f64(self.peak.stress);
+        w.f64(self.peak.strain);
+        w.u64(self.peak.sample as u64);
+        save_energy(w, self.energy);
+        w.f64(self.balance_error);
+        w.f64(self.energy_scale);
+    }
+
+    /// The state [`StepState::save`] wrote.
+    pub fn restore(r: &mut Reader<'_>) -> Result<Self, Error> {
+        Ok(StepState {
+            step: r.u64("step")?,
+            time: r.f64("time")?,
+            strain: r.f64("strain")?,
+            reaction: r.f64("reaction")?,
+            stress: r.f64("stress")?,
+            work: r.f64("work")?,
+            sampled: r.bool("sampled")?,
+            samples: r.usize("samples")?,
+            peak: Peak {
+                stress: r.f64("peak stress")?,
+                strain: r.f64("peak strain")?,
+                sample: r.usize("peak sample")?,
+            },
+            energy: restore_energy(r)?,
+            balance_error: r.f64("balance error")?,
+            energy_scale: r.f64("energy scale")?,
+        })
+    }
+}
+
+/// Appends an optional energy account to a checkpoint.
+pub fn save_energy(w: &mut Writer, e: Option<Energy>) {
+    w.bool(e.is_some());
+    let e = e.unwrap_or_default();
+    for x in [e.tets, e.cohesive, e.kinetic, e.dissipated, e.other, e.inserted] {
+        w.f64(x);
+    }
+}
+
+/// The optional energy account [`save_energy`] wrote.
+pub fn restore_energy(r: &mut Reader<'_>) -> Result<Option<Energy>, Error> {
+    let some = r.bool("energy")?;
+    let e = Energy {
+        tets: r.f64("tet energy")?,
+        cohesive: r.f64("cohesive energy")?,
+        kinetic: r.f64("kinetic energy")?,
+        dissipated: r.f64("dissipated energy")?,
+        other: r.f64("other energy")?,
+        inserted: r.f64("inserted energy")?,
+    };
+    Ok(some.then_some(e))
 }

@@ -12,6 +12,7 @@ use super::loading::{Loading, SlowDown};
 use super::observer::{Needs, StepView};
 use super::state::{Peak, StepState};
 use crate::Error;
+use crate::checkpoint::{Reader, Writer};
 use crate::scene::Ends;
 use crate::solver::Model;
 use crate::solver::extrinsic::InsertionReport;
@@ -41,6 +42,8 @@ pub struct Stepper {
     /// Cohesive points the kernel rejected.
     rejected: usize,
     started: Instant,
+    /// Loop wall time of the run before a resume (s).
+    seconds_before: f64,
     seconds: f64,
     state: StepState,
     /// Extrinsic insertion, if the run has it.
@@ -77,6 +80,7 @@ impl Stepper {
             max_residual: 0.0,
             rejected,
             started,
+            seconds_before: 0.0,
             seconds: 0.0,
             state: StepState {
                 work,
@@ -203,7 +207,7 @@ impl Stepper {
         let s = &mut self.state;
         s.sampled = false;
         s.strain = model.elongation() / self.height;
-        self.seconds = self.started.elapsed().as_secs_f64();
+        self.seconds = self.seconds_before + self.started.elapsed().as_secs_f64();
         StepView {
             state: &self.state,
             model: Some(&*model),
@@ -253,8 +257,52 @@ impl Stepper {
         }
     }
 
-    /// Wall time from [`Stepper::start`] to [`Stepper::finish`] (s).
+    /// Wall time from [`Stepper::start`] to [`Stepper::finish`] (s),
+    /// summed over the pieces of a resumed run.
     pub fn seconds(&self) -> f64 {
         self.seconds
+    }
+
+    /// The last step's forces took the next node update: the model has
+    /// moved on from the step just observed.
+    pub fn fused(&self) -> bool {
+        self.fused
+    }
+
+    /// Appends the stepper's state after an unfused step to a checkpoint
+    /// (the loop writes checkpoints only there: [`Stepper::fused`]).
+    pub fn save(&self, w: &mut Writer) {
+        w.f64(self.dt);
+        w.f64(self.next_sample);
+        w.f64(self.v_prev);
+        w.f64(self.bottom_reaction);
+        w.f64(self.max_residual);
+        w.u64(self.rejected as u64);
+        w.f64(self.seconds_before + self.started.elapsed().as_secs_f64());
+        self.state.save(w);
+        self.loading.save(w);
+    }
+
+    /// Restores what [`Stepper::save`] wrote, in a stepper started on the
+    /// same scene; fails on a run with extrinsic insertion, which has no
+    /// checkpoints.
+    pub fn restore(&mut self, r: &mut Reader<'_>) -> Result<(), Error> {
+        if self.cracking.is_some() {
+            return Err(r.mismatch(
+                "stepper",
+                "a run with extrinsic insertion, which has no checkpoints",
+            ));
+        }
+        self.dt = r.f64("time step")?;
+        self.next_sample = r.f64("next sample")?;
+        self.v_prev = r.f64("top velocity")?;
+        self.bottom_reaction = r.f64("bottom reaction")?;
+        self.max_residual = r.f64("balance residual")?;
+        self.rejected = r.usize("rejected points")?;
+        self.seconds_before = r.f64("loop seconds")?;
+        self.started = Instant::now();
+        self.fused = false;
+        self.state = StepState::restore(r)?;
+        self.loading.restore(r)
     }
 }

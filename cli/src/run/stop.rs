@@ -12,7 +12,7 @@ use crate::scene::Loading;
 use crate::solver::Model;
 
 /// Steps between fragment counts while the specimen is unloaded after the peak.
-const FRAGMENT_CHECK: u64 = 50;
+pub(super) const FRAGMENT_CHECK: u64 = 50;
 
 /// Why the loop stopped.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]

@@ -103,6 +103,10 @@ pub struct Summary {
     /// the penalties they gave.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub penalty: Option<crate::scaled_penalty::PenaltyReport>,
+    /// With `output.checkpoint_every`: what the checkpoints cost, and the
+    /// step the run last resumed from.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub checkpoints: Option<super::checkpoints::CheckpointReport>,
 }
 
 /// Geometry of the failed facets: one main crack perpendicular to z shows
@@ -230,6 +234,7 @@ pub(crate) mod fixture {
             insertion: None,
             final_dt: None,
             penalty: None,
+            checkpoints: None,
         }
     }
 }

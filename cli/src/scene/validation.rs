@@ -12,11 +12,18 @@ fn invalid(field: &str, reason: impl Into<String>) -> Error {
     }
 }
 
+/// `x` as a message shows it: plain where that is short, else in
+/// scientific notation (1e300, not three hundred digits).
+fn show(x: f64) -> String {
+    let plain = format!("{x}");
+    if plain.len() > 12 { format!("{x:e}") } else { plain }
+}
+
 fn positive(field: &str, x: f64) -> Result<(), Error> {
     if x.is_finite() && x > 0.0 {
         Ok(())
     } else {
-        Err(invalid(field, format!("{x} must be finite and positive")))
+        Err(invalid(field, format!("{} must be finite and positive", show(x))))
     }
 }
 
@@ -29,7 +36,7 @@ fn in_range(field: &str, x: f64, lo: f64, hi: f64, unit: &str) -> Result<(), Err
     } else {
         Err(invalid(
             field,
-            format!("{x} {unit} is outside [{lo:e}, {hi:e}] {unit}"),
+            format!("{} {unit} is outside [{lo:e}, {hi:e}] {unit}", show(x)),
         ))
     }
 }
@@ -194,8 +201,9 @@ impl Scene {
                 return Err(invalid(
                     field,
                     format!(
-                        "{v} mm/s is not small against the bar wave speed sqrt(E / rho) = {wave_speed:.4e} mm/s: \
+                        "{} mm/s is not small against the bar wave speed sqrt(E / rho) = {wave_speed:.4e} mm/s: \
                          keep |v| below 0.1 x that, {:.4e} mm/s",
+                        show(v),
                         0.1 * wave_speed
                     ),
                 ));
@@ -249,6 +257,13 @@ impl Scene {
         }
         if self.output.energy_every == 0 {
             return Err(invalid("output.energy_every", "must be at least 1"));
+        }
+        if self.output.checkpoint_every.is_some() && self.cohesive.insertion == super::Insertion::Extrinsic {
+            return Err(invalid(
+                "output.checkpoint_every",
+                "extrinsic insertion changes the mesh as it goes and its checkpoints are not \
+                 written yet; drop checkpoint_every or use cohesive.insertion = \"intrinsic\"",
+            ));
         }
         if self.cohesive.insertion == super::Insertion::Extrinsic {
             if self.cohesive.softening != super::SofteningScene::Linear {

@@ -47,6 +47,7 @@
 pub mod assembly;
 pub mod build;
 pub mod central_difference;
+pub mod checkpoint;
 pub mod cohesive;
 pub mod constraints;
 pub mod contributor;

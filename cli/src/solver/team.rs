@@ -7,6 +7,16 @@
 //! passes they spin, then yield, and they park only when the loop has
 //! not called them for a while (output, checks, the end of a run).
 //!
+//! No round waits for a worker that has not joined it. A worker joins a
+//! round through its *gate* (the round's number, a closed flag and the
+//! count of workers inside); the caller does its share, then closes the
+//! gate and waits only for the workers inside. The items of a round are
+//! claimed one at a time by whoever comes, so a worker that the system
+//! has descheduled (another process on its core) costs the round nothing
+//! unless it holds an item: on a loaded machine the caller then does the
+//! work alone, at the speed of one thread, instead of waiting a time
+//! slice for a worker to wake up at every pass.
+//!
 //! The team changes who computes, never what: [`Team::map`] hands out
 //! whole items (the model's parts) and returns their results in item
 //! order, so the results are bitwise those of a serial loop on any number
@@ -45,14 +55,25 @@ struct JobRef(*const Job);
 // every worker has finished with it.
 unsafe impl Send for JobRef {}
 
+/// The gate's closed flag: no worker may join the round any more.
+const CLOSED: u64 = 1 << 31;
+/// The gate's count of workers inside the round.
+const INSIDE: u64 = CLOSED - 1;
+
+/// The gate of a round: its number (low 32 bits) in the high half, then
+/// [`CLOSED`], then the workers inside ([`INSIDE`]).
+fn gate(round: u64) -> u64 {
+    (round & 0xffff_ffff) << 32
+}
+
 /// What the members share.
 struct Shared {
-    /// Round counter: a worker runs the job once per increment.
+    /// Round counter: a worker may join each round once.
     round: AtomicU64,
     /// The current round's job.
     job: Mutex<Option<JobRef>>,
-    /// Workers that have not finished the current round.
-    pending: AtomicUsize,
+    /// The current round's gate (see [`gate`]).
+    gate: AtomicU64,
     /// A worker's job panicked in the current round.
     panicked: AtomicBool,
     /// The team is being dropped.
@@ -77,7 +98,7 @@ impl Team {
         let shared = Arc::new(Shared {
             round: AtomicU64::new(0),
             job: Mutex::new(None),
-            pending: AtomicUsize::new(0),
+            gate: AtomicU64::new(gate(0) | CLOSED),
             panicked: AtomicBool::new(false),
             stop: AtomicBool::new(false),
         });
@@ -98,32 +119,38 @@ impl Team {
         self.workers.len() + 1
     }
 
-    /// Runs `job` once on every member, the caller included, each given
-    /// its index (the caller 0, the workers 1..), and returns when all
-    /// have finished. A panic in any member is resumed here.
-    pub fn run(&mut self, job: &(dyn Fn(usize) + Sync)) {
+    /// Runs `job` on the caller (index 0) and on every worker (index
+    /// 1..) that joins the round before the caller has done its share,
+    /// and returns when those have finished: `job` must do the whole work
+    /// in any member alone (as [`Team::map`]'s does). A panic in any
+    /// member is resumed here.
+    fn run(&mut self, job: &(dyn Fn(usize) + Sync)) {
         if self.workers.is_empty() {
             job(0);
             return;
         }
         let s = &*self.shared;
-        // SAFETY: only the lifetime is erased. The workers use the pointer
-        // only between the round increment below and their decrement of
-        // `pending`, and this function does not return (or unwind) before
-        // `pending` is back to zero and the pointer is cleared, so `job`
-        // outlives every use. `&mut self` keeps rounds from overlapping.
+        // SAFETY: only the lifetime is erased. A worker uses the pointer
+        // only between joining the round through its open gate and
+        // leaving it, and this function does not return (or unwind)
+        // before it has closed the gate, seen no worker inside and cleared
+        // the pointer, so `job` outlives every use. `&mut self` keeps
+        // rounds from overlapping.
         let erased: *const Job =
             unsafe { core::mem::transmute::<*const (dyn Fn(usize) + Sync + '_), *const Job>(job) };
         *s.job.lock().unwrap_or_else(PoisonError::into_inner) = Some(JobRef(erased));
-        s.pending.store(self.workers.len(), Ordering::SeqCst);
-        s.round.fetch_add(1, Ordering::SeqCst);
+        let round = s.round.load(Ordering::Relaxed) + 1;
+        s.gate.store(gate(round), Ordering::SeqCst);
+        s.round.store(round, Ordering::SeqCst);
         for w in &self.workers {
             w.thread().unpark();
         }
         let mine = panic::catch_unwind(AssertUnwindSafe(|| job(0)));
+        let mut g = s.gate.fetch_or(CLOSED, Ordering::AcqRel) | CLOSED;
         let mut waits = 0u32;
-        while s.pending.load(Ordering::Acquire) != 0 {
+        while g & INSIDE != 0 {
             idle(&mut waits, false);
+            g = s.gate.load(Ordering::Acquire);
         }
         *s.job.lock().unwrap_or_else(PoisonError::into_inner) = None;
         if let Err(p) = mine {
@@ -213,6 +240,9 @@ fn work(s: &Shared, me: usize) {
             }
             idle(&mut waits, true);
         }
+        if !join(s, seen) {
+            continue;
+        }
         let job = s
             .job
             .lock()
@@ -220,14 +250,34 @@ fn work(s: &Shared, me: usize) {
             .as_ref()
             .map(|j| j.0);
         if let Some(job) = job {
-            // SAFETY: `Team::run` keeps the job alive until `pending` is
-            // zero, which needs this worker's decrement below.
+            // SAFETY: `Team::run` keeps the job alive until it has closed
+            // the gate and seen no worker inside, which needs this
+            // worker's leaving below.
             let ok = panic::catch_unwind(AssertUnwindSafe(|| unsafe { (*job)(me) }));
             if ok.is_err() {
                 s.panicked.store(true, Ordering::SeqCst);
             }
         }
-        s.pending.fetch_sub(1, Ordering::AcqRel);
+        s.gate.fetch_sub(1, Ordering::AcqRel);
+    }
+}
+
+/// A worker enters `round` if its gate is still open; false if the
+/// caller has closed it (or begun another round): the round is done
+/// without this worker.
+fn join(s: &Shared, round: u64) -> bool {
+    let mut g = s.gate.load(Ordering::Acquire);
+    loop {
+        if g & !(CLOSED | INSIDE) != gate(round) || g & CLOSED != 0 {
+            return false;
+        }
+        match s
+            .gate
+            .compare_exchange_weak(g, g + 1, Ordering::AcqRel, Ordering::Acquire)
+        {
+            Ok(_) => return true,
+            Err(now) => g = now,
+        }
     }
 }
 

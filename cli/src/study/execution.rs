@@ -15,7 +15,8 @@ use super::shard::Shard;
 use super::spec::RunSpec;
 use super::store::{collect, json, read_record, scene_key, write_record};
 use crate::Error;
-use crate::run::{Quiet, run};
+use crate::run::{Quiet, continue_run, latest_checkpoint, run};
+use crate::scene::{CheckpointEvery, Insertion};
 
 /// What [`execute`] did.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
@@ -47,10 +48,15 @@ pub struct Execute {
     pub jobs: usize,
     /// No progress bar.
     pub quiet: bool,
+    /// Checkpoints of each run (in its folder; runs with extrinsic
+    /// insertion have none), and resume from them.
+    pub checkpoint_every: Option<CheckpointEvery>,
 }
 
-/// Runs one spec, single-threaded, and records the outcome.
-fn run_one(spec: &RunSpec) -> Result<Record, Error> {
+/// Runs one spec, single-threaded, and records the outcome; with
+/// checkpoints, from the newest usable checkpoint in its folder made for
+/// the same scene, if there is one.
+fn run_one(spec: &RunSpec, checkpoint_every: Option<CheckpointEvery>) -> Result<Record, Error> {
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(1)
         .build()
@@ -60,7 +66,18 @@ fn run_one(spec: &RunSpec) -> Result<Record, Error> {
         })?;
     let mut scene = spec.scene.clone();
     scene.threads = 1;
-    let outcome = pool.install(|| run(&scene, &mut Quiet, spec.write));
+    if spec.write && scene.cohesive.insertion == Insertion::Intrinsic {
+        scene.output.checkpoint_every = checkpoint_every.or(scene.output.checkpoint_every);
+    }
+    let resume = scene
+        .output
+        .checkpoint_every
+        .and_then(|_| latest_checkpoint(&scene.output.dir).ok())
+        .filter(|(_, s)| scene_key(s) == scene_key(&scene));
+    let outcome = pool.install(|| match resume {
+        Some((file, _)) => continue_run(&scene, file, &mut Quiet, spec.write),
+        None => run(&scene, &mut Quiet, spec.write),
+    });
     let (measures, error, curve) = match outcome {
         Ok(r) => (
             Some(Measures {
@@ -165,7 +182,8 @@ pub fn execute(plan: &Plan, dir: &Path, how: Execute) -> Result<(Vec<Option<Reco
                     if first_error.lock().map(|e| e.is_some()).unwrap_or(true) {
                         break;
                     }
-                    match run_one(spec).and_then(|r| write_record(dir, &r).map(|()| r)) {
+                    match run_one(spec, how.checkpoint_every).and_then(|r| write_record(dir, &r).map(|()| r))
+                    {
                         Ok(r) => bar.set_message(match &r.measures {
                             Some(m) => {
                                 format!("{}: {:.1} MPa in {:.1} s", r.id, m.strength, m.wall_seconds())

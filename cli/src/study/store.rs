@@ -26,6 +26,7 @@ pub fn scene_key(scene: &Scene) -> String {
     s.threads = 0;
     s.output.dir = PathBuf::new();
     s.output.plot = false;
+    s.output.checkpoint_every = None;
     let text = serde_json::to_string(&s).unwrap_or_default();
     let hash = text.bytes().fold(0xcbf2_9ce4_8422_2325u64, |h, b| {
         (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
