@@ -49,9 +49,11 @@ pub const BALANCE_TOLERANCE: f64 = 0.05;
 /// `None` if the validation refuses it.
 pub fn decode(data: &[u8]) -> Option<(Scene, f64)> {
     let mut b = Bytes::new(data);
-    let mut s = Scene::default();
-    s.threads = 1;
-    s.seed = b.u64();
+    let mut s = Scene {
+        threads: 1,
+        seed: b.u64(),
+        ..Default::default()
+    };
     s.specimen.lx = b.log_range(0.2, 1.0);
     s.specimen.ly = b.log_range(0.2, 1.0);
     s.specimen.lz = b.log_range(0.2, 1.0);
