@@ -30,6 +30,17 @@
 //! a few steps, reach about 1 % on the corpus; 5 % leaves room for the
 //! rarest inputs while any bookkeeping error (a term left out, work
 //! counted twice) shows as tens of percent.
+//!
+//! That holds where an element's softening spans several steps, which the
+//! cohesive zone l_cz = E Gc / sigma^2 sets: a failing element opens at
+//! about sigma / (rho c), so it softens in about l_cz / h steps of the
+//! critical size. The toughness is therefore drawn so that l_cz is 0.25
+//! to 2.5 element sizes in each mode ([`MIN_ZONE`]; the paper's coarsest
+//! mesh has 0.23). Below that the balance error is the integration error
+//! of softening unresolved in time, not bookkeeping: a fuzzer's input
+//! with l_cz = 0.044 h (Gc = 0.0093 N/mm, extrinsic, f32, 3467 mm/s) gave
+//! 9.9 %, 2.0 %, 0.43 % and 0.068 % at 0.9, 0.5, 0.25 and 0.1 of the
+//! critical step, second order in the step.
 
 use hfdem::insertion::insert;
 use hfdem::run::{Quiet, build_model, run, scene_mesh, time_step};
@@ -39,6 +50,10 @@ use hfdem::scene::{
 };
 
 use crate::invariants::Bytes;
+
+/// Shortest cohesive zone accepted, in element sizes (see the module
+/// docs): the paper's coarsest mesh has 0.23 (0.069 mm at h = 0.3 mm).
+pub const MIN_ZONE: f64 = 0.25;
 
 /// Steps at most, in the direct loop and the run.
 pub const MAX_STEPS: f64 = 1500.0;
@@ -71,8 +86,12 @@ pub fn decode(data: &[u8]) -> Option<(Scene, f64)> {
     let c = &mut s.cohesive;
     c.normal_strength = b.log_range(100.0, 1000.0);
     c.shear_strength = c.normal_strength * b.log_range(0.5, 2.0);
-    c.normal_toughness = b.log_range(0.005, 0.2);
-    c.shear_toughness = c.normal_toughness * b.log_range(0.5, 4.0);
+    // Toughness from the cohesive zone length l_cz = E Gc / sigma^2, a
+    // quarter to 2.5 element sizes in each mode (see the module docs).
+    let e = s.material.youngs_modulus;
+    let zone = |strength: f64, ratio: f64| ratio * h * strength * strength / e;
+    c.normal_toughness = zone(c.normal_strength, b.log_range(MIN_ZONE, 10.0 * MIN_ZONE));
+    c.shear_toughness = zone(c.shear_strength, b.log_range(MIN_ZONE, 10.0 * MIN_ZONE));
     c.normal_stiffness = b.log_range(1e6, 1e8);
     c.shear_stiffness = c.normal_stiffness * b.log_range(0.5, 2.0);
     c.softening = if flags & 2 != 0 {

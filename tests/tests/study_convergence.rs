@@ -174,7 +174,7 @@ fn convergence_study_shards_merge_and_numbers_works() {
     assert!(report.contains("8 of 8 runs have results"), "{report}");
     assert!(report.contains("Every planned run has a result."), "{report}");
     assert!(
-        report.contains("`hfdem study convergence --v0 300 --no-vtu --realizations 1 --first-seed 1 --cases 1 --models paper,flaws --laws intrinsic,extrinsic --h 0.3"),
+        report.contains("`hfdem study convergence --v0 300 --initial rest --no-vtu --realizations 1 --first-seed 1 --cases 1 --models paper,flaws --laws intrinsic,extrinsic --h 0.3"),
         "{report}"
     );
     for series in ["paper-intrinsic", "flaws-extrinsic"] {
