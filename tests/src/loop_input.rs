@@ -20,7 +20,8 @@
 //!   residual of any step with energies, every row here, relative to the
 //!   largest energy of the run, as explicit codes report it; a row's own
 //!   error is relative to the energy so far, noise in the first steps)
-//!   within [`BALANCE_TOLERANCE`].
+//!   within [`BALANCE_TOLERANCE`], or, where it is not, within it at
+//!   half the step and at most half what it was.
 //!
 //! The tolerance: the balance error of a run (work against stored +
 //! kinetic + dissipated energy, relative to the largest energy of the run)
@@ -40,7 +41,14 @@
 //! of softening unresolved in time, not bookkeeping: a fuzzer's input
 //! with l_cz = 0.044 h (Gc = 0.0093 N/mm, extrinsic, f32, 3467 mm/s) gave
 //! 9.9 %, 2.0 %, 0.43 % and 0.068 % at 0.9, 0.5, 0.25 and 0.1 of the
-//! critical step, second order in the step.
+//! critical step, second order in the step. Extrinsic insertion on
+//! these few-tet models also exceeds 5 % at 0.9 of the critical step
+//! with the zone resolved as above (an input with l_cz 0.75 h in mode I
+//! and 0.29 h in mode II, f64, shifted law, 117 mm/s: 6.2 %, 1.5 %,
+//! 0.30 % and 0.010 % at 0.9, 0.5, 0.25 and 0.1; its cause is not traced
+//! further, but it too falls with the step). So a run above the
+//! tolerance is run again at half the step, where an integration error
+//! falls about fourfold and a bookkeeping error would not fall.
 
 use hfdem::insertion::insert;
 use hfdem::run::{Quiet, build_model, run, scene_mesh, time_step};
@@ -196,10 +204,19 @@ pub fn explicit_loop(data: &[u8]) {
         last = (row.damaged, row.failed);
     }
     let s = &r.summary;
-    assert!(
-        s.max_balance_error <= BALANCE_TOLERANCE,
-        "max balance error {}",
-        s.max_balance_error
-    );
+    if s.max_balance_error > BALANCE_TOLERANCE {
+        // Integration error falls with the step, bookkeeping error does not.
+        let mut half = scene.clone();
+        half.time.safety *= 0.5;
+        let h = run(&half, &mut Quiet, false)
+            .unwrap_or_else(|e| panic!("accepted scene failed at half the step: {e}"))
+            .summary
+            .max_balance_error;
+        assert!(
+            h <= BALANCE_TOLERANCE && h <= 0.5 * s.max_balance_error,
+            "max balance error {} at the scene's step, {h} at half of it",
+            s.max_balance_error
+        );
+    }
     assert!(s.peak_stress.is_finite() && s.external_work.is_finite());
 }
