@@ -20,8 +20,7 @@
 //!   residual of any step with energies, every row here, relative to the
 //!   largest energy of the run, as explicit codes report it; a row's own
 //!   error is relative to the energy so far, noise in the first steps)
-//!   within [`BALANCE_TOLERANCE`], or, where it is not, within it at
-//!   half the step and at most half what it was.
+//!   within [`BALANCE_TOLERANCE`].
 //!
 //! The tolerance: the balance error of a run (work against stored +
 //! kinetic + dissipated energy, relative to the largest energy of the run)
@@ -31,24 +30,6 @@
 //! a few steps, reach about 1 % on the corpus; 5 % leaves room for the
 //! rarest inputs while any bookkeeping error (a term left out, work
 //! counted twice) shows as tens of percent.
-//!
-//! That holds where an element's softening spans several steps, which the
-//! cohesive zone l_cz = E Gc / sigma^2 sets: a failing element opens at
-//! about sigma / (rho c), so it softens in about l_cz / h steps of the
-//! critical size. The toughness is therefore drawn so that l_cz is 0.25
-//! to 2.5 element sizes in each mode ([`MIN_ZONE`]; the paper's coarsest
-//! mesh has 0.23). Below that the balance error is the integration error
-//! of softening unresolved in time, not bookkeeping: a fuzzer's input
-//! with l_cz = 0.044 h (Gc = 0.0093 N/mm, extrinsic, f32, 3467 mm/s) gave
-//! 9.9 %, 2.0 %, 0.43 % and 0.068 % at 0.9, 0.5, 0.25 and 0.1 of the
-//! critical step, second order in the step. Extrinsic insertion on
-//! these few-tet models also exceeds 5 % at 0.9 of the critical step
-//! with the zone resolved as above (an input with l_cz 0.75 h in mode I
-//! and 0.29 h in mode II, f64, shifted law, 117 mm/s: 6.2 %, 1.5 %,
-//! 0.30 % and 0.010 % at 0.9, 0.5, 0.25 and 0.1; its cause is not traced
-//! further, but it too falls with the step). So a run above the
-//! tolerance is run again at half the step, where an integration error
-//! falls about fourfold and a bookkeeping error would not fall.
 
 use hfdem::insertion::insert;
 use hfdem::run::{Quiet, build_model, run, scene_mesh, time_step};
@@ -58,10 +39,6 @@ use hfdem::scene::{
 };
 
 use crate::invariants::Bytes;
-
-/// Shortest cohesive zone accepted, in element sizes (see the module
-/// docs): the paper's coarsest mesh has 0.23 (0.069 mm at h = 0.3 mm).
-pub const MIN_ZONE: f64 = 0.25;
 
 /// Steps at most, in the direct loop and the run.
 pub const MAX_STEPS: f64 = 1500.0;
@@ -94,12 +71,8 @@ pub fn decode(data: &[u8]) -> Option<(Scene, f64)> {
     let c = &mut s.cohesive;
     c.normal_strength = b.log_range(100.0, 1000.0);
     c.shear_strength = c.normal_strength * b.log_range(0.5, 2.0);
-    // Toughness from the cohesive zone length l_cz = E Gc / sigma^2, a
-    // quarter to 2.5 element sizes in each mode (see the module docs).
-    let e = s.material.youngs_modulus;
-    let zone = |strength: f64, ratio: f64| ratio * h * strength * strength / e;
-    c.normal_toughness = zone(c.normal_strength, b.log_range(MIN_ZONE, 10.0 * MIN_ZONE));
-    c.shear_toughness = zone(c.shear_strength, b.log_range(MIN_ZONE, 10.0 * MIN_ZONE));
+    c.normal_toughness = b.log_range(0.005, 0.2);
+    c.shear_toughness = c.normal_toughness * b.log_range(0.5, 4.0);
     c.normal_stiffness = b.log_range(1e6, 1e8);
     c.shear_stiffness = c.normal_stiffness * b.log_range(0.5, 2.0);
     c.softening = if flags & 2 != 0 {
@@ -204,19 +177,10 @@ pub fn explicit_loop(data: &[u8]) {
         last = (row.damaged, row.failed);
     }
     let s = &r.summary;
-    if s.max_balance_error > BALANCE_TOLERANCE {
-        // Integration error falls with the step, bookkeeping error does not.
-        let mut half = scene.clone();
-        half.time.safety *= 0.5;
-        let h = run(&half, &mut Quiet, false)
-            .unwrap_or_else(|e| panic!("accepted scene failed at half the step: {e}"))
-            .summary
-            .max_balance_error;
-        assert!(
-            h <= BALANCE_TOLERANCE && h <= 0.5 * s.max_balance_error,
-            "max balance error {} at the scene's step, {h} at half of it",
-            s.max_balance_error
-        );
-    }
+    assert!(
+        s.max_balance_error <= BALANCE_TOLERANCE,
+        "max balance error {}",
+        s.max_balance_error
+    );
     assert!(s.peak_stress.is_finite() && s.external_work.is_finite());
 }

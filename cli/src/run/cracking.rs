@@ -1,7 +1,7 @@
 //! Extrinsic insertion in the loop (docs/theory.md#extrinsic-insertion):
 //! the facets due are inserted each step before its forces, and the step
 //! is cut to the one bounded by the inserted facets at the first
-//! insertion (or the first closed crack, if earlier).
+//! insertion (or the first closed crack, if earlier), for good.
 
 use hfdem_kernel::Real;
 
@@ -10,10 +10,11 @@ use crate::solver::Model;
 use crate::solver::extrinsic::{Extrinsic, InsertionReport};
 
 /// Extrinsic insertion over a run, with the step rule it needs: the
-/// bulk step while no inserted facet can act; the step bounded by the
-/// inserted facets ([`Extrinsic::bounded_critical_step`], computed once)
-/// while some facet that can open is active or closed; a fraction of it
-/// while some such facet is young (docs/theory.md#extrinsic-insertion).
+/// bulk step until a facet that can open is inserted (or a crack
+/// closes); from then on the step bounded by the inserted facets
+/// ([`Extrinsic::bounded_critical_step`], computed once), failed facets
+/// or not; a fraction of it while some facet is young
+/// (docs/theory.md#extrinsic-insertion).
 #[derive(Debug, Clone)]
 pub struct Cracking {
     extrinsic: Extrinsic,
@@ -46,12 +47,20 @@ impl Cracking {
 
     /// Inserts the facets due at the model's displacements, and says which
     /// step comes next: `Some` new step (s) if it changes from `dt`, to
-    /// the bounded one (inserted facets active or closed), a fraction of
-    /// it (a facet young) or back to the bulk one (none).
+    /// the bounded one (from the first inserted facet that can act on), or
+    /// a fraction of it (a facet young) and back.
     pub fn step<T: Real>(&mut self, model: &mut Model<T>, dt: f64) -> Result<Option<f64>, Error> {
         let bulk = *self.bulk.get_or_insert(dt);
         let done = self.extrinsic.step(model)?;
-        let bounded = done.active || done.contact;
+        // Once a node pair has split, the model is no longer the
+        // conforming mesh whose bulk step it started with: a split node
+        // keeps only its side's mass, and a tet whose facets have failed
+        // vibrates faster than any mode of the conforming mesh. The
+        // bounded step (every candidate facet inserted) bounds every
+        // split state, failed facets included (removing a spring, or a
+        // tie between nodes, lowers no Rayleigh quotient's bound), so it
+        // stays from the first insertion on.
+        let bounded = done.active || done.contact || self.bounded.is_some();
         let next = if bounded {
             let b = match self.bounded {
                 Some(b) => b,
