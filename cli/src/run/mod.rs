@@ -255,6 +255,7 @@ fn simulate<T: Real>(
         energy: end.energy.unwrap_or_default(),
         external_work: end.work,
         max_balance_error: stepper.max_balance_error(),
+        max_balance_error_to_peak: stepper.max_balance_error_to_peak(),
         rejected_points: stepper.rejected(),
         loop_seconds,
         setup_seconds,

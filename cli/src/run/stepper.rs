@@ -39,6 +39,8 @@ pub struct Stepper {
     fused: bool,
     /// Largest |work - total energy| seen.
     max_residual: f64,
+    /// [`Stepper::max_balance_error`] as it stood at the peak stress.
+    peak_balance: f64,
     /// Cohesive points the kernel rejected.
     rejected: usize,
     started: Instant,
@@ -78,6 +80,7 @@ impl Stepper {
             bottom_reaction: 0.0,
             fused: false,
             max_residual: 0.0,
+            peak_balance: 0.0,
             rejected,
             started,
             seconds_before: 0.0,
@@ -158,6 +161,9 @@ impl Stepper {
         if let Some(mut energy) = energy {
             energy.kinetic = model.kinetic(dt);
             self.account(energy);
+        }
+        if self.state.stress > self.state.peak.stress {
+            self.peak_balance = self.max_balance_error();
         }
         let s = &mut self.state;
         // The peak from every step, not only the samples: its row is this
@@ -257,6 +263,14 @@ impl Stepper {
         }
     }
 
+    /// [`Stepper::max_balance_error`] over the energy evaluations up to
+    /// the step of the peak stress (before the post-peak phase, whose
+    /// contact of damaged facets has an energy error of its own:
+    /// docs/theory.md#why-the-rate-study-stops-at-the-post-peak-drop).
+    pub fn max_balance_error_to_peak(&self) -> f64 {
+        self.peak_balance
+    }
+
     /// Wall time from [`Stepper::start`] to [`Stepper::finish`] (s),
     /// summed over the pieces of a resumed run.
     pub fn seconds(&self) -> f64 {
@@ -277,6 +291,7 @@ impl Stepper {
         w.f64(self.v_prev);
         w.f64(self.bottom_reaction);
         w.f64(self.max_residual);
+        w.f64(self.peak_balance);
         w.u64(self.rejected as u64);
         w.f64(self.seconds_before + self.started.elapsed().as_secs_f64());
         self.state.save(w);
@@ -298,6 +313,7 @@ impl Stepper {
         self.v_prev = r.f64("top velocity")?;
         self.bottom_reaction = r.f64("bottom reaction")?;
         self.max_residual = r.f64("balance residual")?;
+        self.peak_balance = r.f64("balance at the peak")?;
         self.rejected = r.usize("rejected points")?;
         self.seconds_before = r.f64("loop seconds")?;
         self.started = Instant::now();

@@ -76,6 +76,10 @@ pub struct Summary {
     /// Largest |external work - (stored + kinetic + dissipated)| over the
     /// energy rows, relative to the largest of those energies in the run.
     pub max_balance_error: f64,
+    /// The same, over the energy rows up to the peak stress: the post-peak
+    /// phase adds the energy error of damaged facets in contact
+    /// (docs/theory.md#why-the-rate-study-stops-at-the-post-peak-drop).
+    pub max_balance_error_to_peak: f64,
     /// Cohesive points the kernel rejected (non-finite openings).
     pub rejected_points: usize,
     /// Wall time of the explicit loop (s).
@@ -224,6 +228,7 @@ pub(crate) mod fixture {
             energy: Energy::default(),
             external_work: 0.0,
             max_balance_error: 0.0,
+            max_balance_error_to_peak: 0.0,
             rejected_points: 0,
             loop_seconds: 0.0,
             setup_seconds: 0.0,
