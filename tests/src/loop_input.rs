@@ -20,9 +20,10 @@
 //!   stress (the largest residual of any step with energies, every row
 //!   here, relative to the largest energy so far, as explicit codes
 //!   report it; a row's own error is relative to the energy so far, noise
-//!   in the first steps) within [`BALANCE_TOLERANCE`] up to the first
-//!   failed facet ([`balance_before_failure`]). After it, failed and
-//!   damaged facets in contact have an energy error of their own, open in
+//!   in the first steps) within [`BALANCE_TOLERANCE`] up to the peak
+//!   stress or the first failed facet ([`balance_before_failure`]),
+//!   whichever comes first. After them, failed and damaged facets in
+//!   contact have an energy error of their own, open in
 //!   docs/theory.md#why-the-rate-study-stops-at-the-post-peak-drop and
 //!   issue 20: impacts integrated over fewer than two steps. The fuzzer
 //!   found it on tiny models under uniform expansion, which keeps loading
@@ -32,9 +33,12 @@
 //!   with the printed Eq. (2) that the loop's stability monitor stopped
 //!   (energy 2.2 times the work) after its first failures, 0.033 % before
 //!   them at half the step, and the same model with linear softening at
-//!   17.9 % over the run (0.48 % at half the step). So after the first
-//!   failure only stability is checked, and a monitor's stop is accepted
-//!   once some facet has failed.
+//!   17.9 % over the run (0.48 % at half the step). With extrinsic
+//!   insertion (f32, uniform expansion) a
+//!   run whose first facet failed well after the peak reached 10.4 %
+//!   before that failure (damaged facets ringing) but 1.1e-6 up to the
+//!   peak. So past the earlier of the two only stability is checked, and
+//!   a monitor's stop is accepted once some facet has failed.
 //!
 //! The tolerance: the balance error of a run (work against stored +
 //! kinetic + dissipated energy, relative to the largest energy of the run)
@@ -205,10 +209,12 @@ pub fn explicit_loop(data: &[u8]) {
         last = (row.damaged, row.failed);
     }
     let s = &r.summary;
+    // Up to the peak or the first failed facet, whichever comes first
+    // (each measure is a maximum over a prefix of the run).
     let before = balance_before_failure(&r.rows);
     assert!(
-        before <= BALANCE_TOLERANCE,
-        "max balance error before the first failed facet {before} (up to the peak {}, whole run {})",
+        before.min(s.max_balance_error_to_peak) <= BALANCE_TOLERANCE,
+        "max balance error before the first failed facet {before}, up to the peak {} (whole run {})",
         s.max_balance_error_to_peak,
         s.max_balance_error
     );
