@@ -35,7 +35,7 @@
 //!   them at half the step, and the same model with linear softening at
 //!   17.9 % over the run (0.48 % at half the step). With extrinsic
 //!   insertion (f32, uniform expansion) a
-//!   run whose first facet failed well after the peak reached 10.4 %
+//!   run whose first facet failed after the peak reached 10.4 %
 //!   before that failure (damaged facets ringing) but 1.1e-6 up to the
 //!   peak. So past the earlier of the two only stability is checked, and
 //!   a monitor's stop is accepted once some facet has failed.
