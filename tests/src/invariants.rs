@@ -317,7 +317,9 @@ pub fn extrinsic_law(data: &[u8]) {
             new[i] = up.state;
             let (n, t) = (&up.state, &up.traction);
             let finite = d.normal.is_finite() && d.shear1.is_finite() && d.shear2.is_finite();
-            let admitted = s.is_finite() && s >= MIN_STRENGTH_FRACTION * params.normal_strength;
+            let admitted = s.is_finite()
+                && s >= MIN_STRENGTH_FRACTION * params.normal_strength
+                && (s * beta).is_finite();
             let expected = match (finite, admitted) {
                 (false, _) => PointStatus::NonFinite,
                 (true, false) => PointStatus::InvalidStrength,

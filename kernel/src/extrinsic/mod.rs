@@ -148,14 +148,17 @@ impl<T: Real> ExtrinsicLaw<T> {
         self.beta
     }
 
-    /// True if `strength` (MPa) is finite and at least
+    /// True if `strength` (MPa) is finite, at least
     /// [`MIN_STRENGTH_FRACTION`] of the reference `normal_strength` (a
     /// normal float: tractions and energies of smaller, subnormal strengths
-    /// would carry only a few significant bits); the update and the
-    /// insertion criterion reject any other.
+    /// would carry only a few significant bits) and small enough that its
+    /// shear strength `beta strength` is finite (a strength near the
+    /// largest float with beta > 1 gave an infinite shear traction; found
+    /// by the fuzzer); the update and the insertion criterion reject any
+    /// other.
     #[inline]
     pub fn admits(&self, strength: T) -> bool {
-        strength.is_finite() && strength >= self.min_strength
+        strength.is_finite() && strength >= self.min_strength && (strength * self.beta).is_finite()
     }
 
     /// Scaled parts of the effective opening of `opening`: the largest
