@@ -272,7 +272,13 @@ fn a_truncated_checkpoint_is_refused_and_the_previous_one_used() {
         .filter(|p| p.extension().is_some_and(|x| x == "ckpt"))
         .collect();
     files.sort();
-    assert_eq!(files.len(), 2, "two checkpoints kept: {files:?}");
+    // Two are kept; a kill between writing a new one and pruning the oldest
+    // (the kill follows the new file's appearance at once) leaves three.
+    assert!(
+        (2..=3).contains(&files.len()),
+        "two checkpoints kept, three at most after a kill: {files:?}"
+    );
+    let files = files.split_off(files.len() - 2);
     let keep = std::fs::read(&files[0]).unwrap();
     // Cut the newest short: refused by name, the previous one used.
     let newest = std::fs::read(&files[1]).unwrap();
