@@ -320,13 +320,35 @@ impl Extrinsic {
     /// penalty `K1` of any set of closed cracks (the shear penalty only
     /// adds to it) and the unloading secant `s (1 - D)/d_max` of an
     /// inserted facet once `d_max` exceeds `s/K1`
-    /// (docs/theory.md#extrinsic-insertion).
+    /// (docs/theory.md#extrinsic-insertion). With the shifted law each
+    /// element enters at its onset and softens along a slope of up to
+    /// `r/(1 - r)` times its penalty, `r = (s/s_limit)^2/(1 + MIN_SOFTENING)`
+    /// the ratio of its onset to its final opening in the worse pure mode
+    /// ([`softening_factor`]); where that exceeds one the element's
+    /// penalty is scaled by it here, so that the bounded step resolves the
+    /// softening too (docs/theory.md#shifted-insertion).
     pub fn bounded_critical_step(&self) -> Result<f64, Error> {
         let all = insert_with(&self.mesh, &self.facets, |i, _| {
             self.candidates
                 .binary_search_by_key(&(i as u32), |c| c.interior)
                 .is_ok()
         })?;
+        let scale: Vec<f64> = match self.inserted_law {
+            InsertedLaw::Shifted => {
+                let limit = self.intrinsic.strength_limit();
+                let factors: Vec<f64> = self
+                    .strength
+                    .iter()
+                    .map(|s| softening_factor(*s, limit))
+                    .collect();
+                if factors.iter().all(|c| *c == 1.0) {
+                    Vec::new()
+                } else {
+                    factors
+                }
+            }
+            InsertedLaw::Rigid => Vec::new(),
+        };
         let model = Model::new(
             &all,
             super::ModelSpec {
@@ -334,7 +356,7 @@ impl Extrinsic {
                 law: self.intrinsic,
                 strength: &self.strength,
                 integration: self.integration,
-                scale: &[],
+                scale: &scale,
             },
         )?;
         let (omega2, _) = model.omega2_power(5000, 1e-7);
@@ -359,5 +381,40 @@ impl Extrinsic {
     /// The f64 extrinsic law of the criterion.
     pub fn law(&self) -> &ExtrinsicLaw<f64> {
         &self.law
+    }
+}
+
+/// How much steeper than its penalty an element of normal strength `s`
+/// softens once it is past its onset, for a law of strength limit `limit`
+/// (linear softening, the worse pure mode): the slope `s/(delta_c -
+/// delta_0)` over the penalty is `r/(1 - r)`, `r = delta_0/delta_c =
+/// (s/limit)^2/(1 + MIN_SOFTENING)`; at least one. Used by
+/// [`Extrinsic::bounded_critical_step`] for the shifted law, whose
+/// elements enter at their onset (docs/theory.md#shifted-insertion).
+pub fn softening_factor(s: f64, limit: f64) -> f64 {
+    let r = (s / limit).powi(2) / (1.0 + hfdem_kernel::MIN_SOFTENING);
+    if r.is_finite() && r < 1.0 {
+        (r / (1.0 - r)).max(1.0)
+    } else {
+        1.0 / hfdem_kernel::MIN_SOFTENING
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::softening_factor;
+
+    #[test]
+    fn softening_factor_is_one_up_to_half_the_final_opening_and_steep_at_the_limit() {
+        let margin = 1.0 + hfdem_kernel::MIN_SOFTENING;
+        // r = 1/2 exactly: slope equal to the penalty.
+        let half = (0.5 * margin).sqrt();
+        assert!((softening_factor(half, 1.0) - 1.0).abs() < 1e-12);
+        assert_eq!(softening_factor(0.3, 1.0), 1.0);
+        // r = 3/4: slope three times the penalty.
+        assert!((softening_factor((0.75 * margin).sqrt(), 1.0) - 3.0).abs() < 1e-12);
+        // At the limit, r = 1/(1 + MIN_SOFTENING): 1/MIN_SOFTENING.
+        assert!((softening_factor(1.0, 1.0) - 1.0 / hfdem_kernel::MIN_SOFTENING).abs() < 1e-6);
+        assert_eq!(softening_factor(f64::NAN, 1.0), 1.0 / hfdem_kernel::MIN_SOFTENING);
     }
 }
