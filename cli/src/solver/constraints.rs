@@ -75,6 +75,15 @@ pub fn component(flag: u8, d: usize) -> Component {
     }
 }
 
+/// The flags that prescribe component `d` (fixed or driven): a component
+/// is [`Component::Free`] exactly when `flag & PRESCRIBED[d] == 0`, the
+/// branch-free test of the energy sums.
+pub const PRESCRIBED: [u8; 3] = [
+    bc::FIX_X | bc::DRIVE_X,
+    bc::FIX_Y | bc::DRIVE_Y,
+    bc::FIX_Z | bc::DRIVE_Z,
+];
+
 /// A node's prescribed components after its update: fixed components at
 /// rest (`u_next = u + dt 0`), driven ones at `v_top` (`u_next = u + dt
 /// v_top`), reversed ones at `-v_top`, from the displacements `u` before the step. Free components
@@ -178,6 +187,19 @@ impl Constraints {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn prescribed_masks_agree_with_the_decoding() {
+        for flag in 0..=u8::MAX {
+            for d in 0..3 {
+                assert_eq!(
+                    flag & PRESCRIBED[d] == 0,
+                    component(flag, d) == Component::Free,
+                    "flag {flag:#010b}, component {d}"
+                );
+            }
+        }
+    }
 
     #[test]
     fn component_decoding_works() {

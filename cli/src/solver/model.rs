@@ -5,7 +5,7 @@ use hfdem_kernel::{CohesiveLaw, CohesiveState, ExtrinsicLaw, MIN_STRENGTH_FRACTI
 use rayon::prelude::*;
 
 use super::cohesive::{Cohesive, POINTS};
-use super::constraints::{Component, Constraints, Expansion, bc, component};
+use super::constraints::{Component, Constraints, Expansion, PRESCRIBED, bc, component};
 use super::contributor::Contributors;
 use super::faces::Faces;
 use super::layout::{CHUNK, PARALLEL_PARTS, Part};
@@ -281,16 +281,30 @@ impl<T: Real> Model<T> {
     /// f(n+1)/m` for free components (the stored velocity is a half step
     /// behind; using it makes the balance err by O(dt) when the model
     /// snaps). Fixed and driven components keep their prescribed values.
+    /// The sum runs over chunks of nodes without branches (the same
+    /// arithmetic as [`Model::full_step_velocity`], bit for bit).
     pub fn kinetic(&self, dt: f64) -> f64 {
-        let node = |i: usize| {
-            let w = self.full_step_velocity(i, dt);
-            0.5 * self.mass[i] * (w[0] * w[0] + w[1] * w[1] + w[2] * w[2])
-        };
+        let half = 0.5 * dt;
         let n = self.v.len();
-        let parts: Vec<f64> = (0..n.div_ceil(CHUNK))
-            .into_par_iter()
-            .map(|c| (c * CHUNK..((c + 1) * CHUNK).min(n)).map(node).sum())
-            .collect();
+        let chunk = |c: usize| {
+            let r = c * CHUNK..((c + 1) * CHUNK).min(n);
+            let nodes = self.v[r.clone()]
+                .iter()
+                .zip(&self.force[r.clone()])
+                .zip(&self.bc[r.clone()])
+                .zip(&self.mass[r.clone()])
+                .zip(&self.inv_mass[r]);
+            let mut sum = 0.0;
+            for ((((v, f), flag), m), im) in nodes {
+                let w: [f64; 3] = std::array::from_fn(|d| {
+                    let slowed = v[d] - half * f[d].to_f64() * im;
+                    if flag & PRESCRIBED[d] == 0 { slowed } else { v[d] }
+                });
+                sum += 0.5 * m * (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+            }
+            sum
+        };
+        let parts: Vec<f64> = (0..n.div_ceil(CHUNK)).into_par_iter().map(chunk).collect();
         parts.iter().sum()
     }
 
