@@ -191,9 +191,9 @@ mod tests {
     #[test]
     fn prescribed_masks_agree_with_the_decoding() {
         for flag in 0..=u8::MAX {
-            for d in 0..3 {
+            for (d, mask) in PRESCRIBED.iter().enumerate() {
                 assert_eq!(
-                    flag & PRESCRIBED[d] == 0,
+                    flag & mask == 0,
                     component(flag, d) == Component::Free,
                     "flag {flag:#010b}, component {d}"
                 );
