@@ -175,6 +175,95 @@ fn rule_of(code: i32) -> Option<Rule> {
     }
 }
 
+/// The C structs of one precision: what a facet call reads (`Self`) and
+/// writes ([`FacetIo::Out`]).
+trait FacetIo: Copy {
+    /// The scalar type.
+    type Real: Real + nalgebra::Scalar;
+    /// The output struct.
+    type Out;
+    /// Reference coordinates, displacements, states, strength and scale.
+    #[allow(clippy::type_complexity)]
+    fn parts(
+        &self,
+    ) -> (
+        &[Self::Real; 9],
+        &[Self::Real; 18],
+        &[Self::Real; 9],
+        Self::Real,
+        Self::Real,
+    );
+    /// The output struct of a result.
+    fn output(f: Flat<Self::Real>) -> Self::Out;
+}
+
+macro_rules! facet_io {
+    ($input:ty, $out:ident, $real:ty) => {
+        impl FacetIo for $input {
+            type Real = $real;
+            type Out = $out;
+            fn parts(&self) -> (&[$real; 9], &[$real; 18], &[$real; 9], $real, $real) {
+                (
+                    &self.reference,
+                    &self.displacement,
+                    &self.state,
+                    self.strength,
+                    self.scale,
+                )
+            }
+            fn output(f: Flat<$real>) -> $out {
+                let [dissipated, recoverable, pair_stiffness, area] = f.scalars;
+                $out {
+                    force: f.force,
+                    traction: f.traction,
+                    state: f.state,
+                    frame: f.frame,
+                    dissipated,
+                    recoverable,
+                    pair_stiffness,
+                    area,
+                    n_rejected: f.n_rejected,
+                    reserved: 0,
+                }
+            }
+        }
+    };
+}
+
+facet_io!(HfdemFacetInF64, HfdemFacetOutF64, f64);
+facet_io!(HfdemFacetInF32, HfdemFacetOutF32, f32);
+
+/// The body of [`hfdem_facet_f64`] and [`hfdem_facet_f32`].
+///
+/// # Safety
+/// As [`hfdem_facet_f64`].
+unsafe fn facet_call<L: Copy, I: FacetIo>(
+    law: *const L,
+    parts: fn(&L) -> ([I::Real; 8], u32),
+    rule: i32,
+    input: *const I,
+    out: *mut I::Out,
+) -> i32 {
+    // SAFETY: the caller guarantees `law` is null or readable.
+    let Ok(law) = (unsafe { load_law(law, parts) }) else {
+        return HFDEM_FAILED;
+    };
+    let Some(rule) = rule_of(rule) else {
+        return HFDEM_FAILED;
+    };
+    if input.is_null() || out.is_null() || !input.is_aligned() || !out.is_aligned() {
+        return HFDEM_FAILED;
+    }
+    // SAFETY: non-null and aligned; the caller guarantees it is readable.
+    let i = unsafe { input.read() };
+    let (reference, displacement, state, strength, scale) = i.parts();
+    let f = run(&law, rule, reference, displacement, state, strength, scale);
+    let rejected = f.n_rejected;
+    // SAFETY: non-null and aligned; the caller guarantees it is writable.
+    unsafe { out.write(I::output(f)) };
+    if rejected > 0 { HFDEM_UNRELIABLE } else { HFDEM_OK }
+}
+
 /// Eqs. (1)-(6) on one six-node cohesive facet (COH3D6-like): the jumps of
 /// its three node pairs, the frame of the current mid-surface, the rule's
 /// three points (`rule`: [`HFDEM_RULE_NODAL`] or [`HFDEM_RULE_GAUSS`]),
@@ -198,47 +287,8 @@ pub unsafe extern "C" fn hfdem_facet_f64(
     input: *const HfdemFacetInF64,
     out: *mut HfdemFacetOutF64,
 ) -> i32 {
-    // SAFETY: the caller guarantees `law` is null or readable.
-    let Ok(law) = (unsafe { load_law(law, |l| (l.props, l.tag)) }) else {
-        return HFDEM_FAILED;
-    };
-    let Some(rule) = rule_of(rule) else {
-        return HFDEM_FAILED;
-    };
-    if input.is_null() || out.is_null() || !input.is_aligned() || !out.is_aligned() {
-        return HFDEM_FAILED;
-    }
-    // SAFETY: non-null and aligned; the caller guarantees it is readable.
-    let i = unsafe { input.read() };
-    let f = run(
-        &law,
-        rule,
-        &i.reference,
-        &i.displacement,
-        &i.state,
-        i.strength,
-        i.scale,
-    );
-    let [dissipated, recoverable, pair_stiffness, area] = f.scalars;
-    let value = HfdemFacetOutF64 {
-        force: f.force,
-        traction: f.traction,
-        state: f.state,
-        frame: f.frame,
-        dissipated,
-        recoverable,
-        pair_stiffness,
-        area,
-        n_rejected: f.n_rejected,
-        reserved: 0,
-    };
-    // SAFETY: non-null and aligned; the caller guarantees it is writable.
-    unsafe { out.write(value) };
-    if f.n_rejected > 0 {
-        HFDEM_UNRELIABLE
-    } else {
-        HFDEM_OK
-    }
+    // SAFETY: the caller's guarantees, passed on.
+    unsafe { facet_call(law, |l| (l.props, l.tag), rule, input, out) }
 }
 
 /// Single-precision twin of [`hfdem_facet_f64`].
@@ -252,45 +302,6 @@ pub unsafe extern "C" fn hfdem_facet_f32(
     input: *const HfdemFacetInF32,
     out: *mut HfdemFacetOutF32,
 ) -> i32 {
-    // SAFETY: the caller guarantees `law` is null or readable.
-    let Ok(law) = (unsafe { load_law(law, |l| (l.props, l.tag)) }) else {
-        return HFDEM_FAILED;
-    };
-    let Some(rule) = rule_of(rule) else {
-        return HFDEM_FAILED;
-    };
-    if input.is_null() || out.is_null() || !input.is_aligned() || !out.is_aligned() {
-        return HFDEM_FAILED;
-    }
-    // SAFETY: non-null and aligned; the caller guarantees it is readable.
-    let i = unsafe { input.read() };
-    let f = run(
-        &law,
-        rule,
-        &i.reference,
-        &i.displacement,
-        &i.state,
-        i.strength,
-        i.scale,
-    );
-    let [dissipated, recoverable, pair_stiffness, area] = f.scalars;
-    let value = HfdemFacetOutF32 {
-        force: f.force,
-        traction: f.traction,
-        state: f.state,
-        frame: f.frame,
-        dissipated,
-        recoverable,
-        pair_stiffness,
-        area,
-        n_rejected: f.n_rejected,
-        reserved: 0,
-    };
-    // SAFETY: non-null and aligned; the caller guarantees it is writable.
-    unsafe { out.write(value) };
-    if f.n_rejected > 0 {
-        HFDEM_UNRELIABLE
-    } else {
-        HFDEM_OK
-    }
+    // SAFETY: the caller's guarantees, passed on.
+    unsafe { facet_call(law, |l| (l.props, l.tag), rule, input, out) }
 }
