@@ -1,6 +1,7 @@
 //! The exported C functions (`#[unsafe(no_mangle)] extern "C"`), in the
 //! order of the header.
 
+use crate::real::Real;
 use core::ffi::c_char;
 use core::fmt::Write;
 
@@ -75,29 +76,13 @@ pub unsafe extern "C" fn hfdem_law_init_f64(
     msg: *mut c_char,
     msg_len: usize,
 ) -> i32 {
-    // SAFETY: the caller guarantees `msg` is null or writable for `msg_len` bytes.
-    let mut message = unsafe { Message::new(msg, msg_len) };
-    // SAFETY: the caller guarantees `props` is null or readable for `nprops` doubles.
-    let result = unsafe { read_props(props, nprops) }.and_then(validate::<f64>);
-    match result {
-        Ok(props) if !law.is_null() && law.is_aligned() => {
-            let value = HfdemLawF64 {
-                props,
-                tag: HFDEM_LAW_TAG,
-                reserved: 0,
-            };
-            // SAFETY: `law` is non-null and aligned, and the caller guarantees it is writable.
-            unsafe { law.write(value) };
-            message.finish(HFDEM_OK)
-        }
-        Ok(_) => {
-            let _ = message.write_str("the law pointer is null or misaligned");
-            message.finish(HFDEM_FAILED)
-        }
-        Err(error) => {
-            let _ = write!(message, "{error}");
-            message.finish(HFDEM_FAILED)
-        }
+    // SAFETY: the caller's guarantees, passed on.
+    unsafe {
+        law_init(law, props, nprops, msg, msg_len, |props| HfdemLawF64 {
+            props,
+            tag: HFDEM_LAW_TAG,
+            reserved: 0,
+        })
     }
 }
 
@@ -113,17 +98,36 @@ pub unsafe extern "C" fn hfdem_law_init_f32(
     msg: *mut c_char,
     msg_len: usize,
 ) -> i32 {
+    // SAFETY: the caller's guarantees, passed on.
+    unsafe {
+        law_init(law, props, nprops, msg, msg_len, |props| HfdemLawF32 {
+            props,
+            tag: HFDEM_LAW_TAG,
+            reserved: 0,
+        })
+    }
+}
+
+/// The body of [`hfdem_law_init_f64`] and [`hfdem_law_init_f32`]: `make`
+/// builds the law struct from its validated properties.
+///
+/// # Safety
+/// As for [`hfdem_law_init_f64`], with `props` pointing to `T`s.
+unsafe fn law_init<T: Real, L>(
+    law: *mut L,
+    props: *const T,
+    nprops: i32,
+    msg: *mut c_char,
+    msg_len: usize,
+    make: fn([T; 8]) -> L,
+) -> i32 {
     // SAFETY: the caller guarantees `msg` is null or writable for `msg_len` bytes.
     let mut message = unsafe { Message::new(msg, msg_len) };
-    // SAFETY: the caller guarantees `props` is null or readable for `nprops` floats.
-    let result = unsafe { read_props(props, nprops) }.and_then(validate::<f32>);
+    // SAFETY: the caller guarantees `props` is null or readable for `nprops` values.
+    let result = unsafe { read_props(props, nprops) }.and_then(validate::<T>);
     match result {
         Ok(props) if !law.is_null() && law.is_aligned() => {
-            let value = HfdemLawF32 {
-                props,
-                tag: HFDEM_LAW_TAG,
-                reserved: 0,
-            };
+            let value = make(props);
             // SAFETY: `law` is non-null and aligned, and the caller guarantees it is writable.
             unsafe { law.write(value) };
             message.finish(HFDEM_OK)
