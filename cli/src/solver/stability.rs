@@ -20,6 +20,15 @@ impl Model<f64> {
             .map(|i| [0, 1, 2].map(|d| ((i * 3 + d) as f64 * 0.754_877_666).fract() - 0.5))
             .collect();
         let sqrt_inv_m: Vec<f64> = self.inv_mass.iter().map(|v| v.sqrt()).collect();
+        // Each element's reference frame and scaled penalty, once.
+        let penalty = Penalty::of(&self.law.params());
+        let c = &self.cohesive;
+        let elements: Vec<(Frame<f64>, Penalty<f64>)> = (0..c.nodes.len())
+            .map(|e| {
+                let scaled = penalty.scaled(c.scale.get(e).copied().unwrap_or(1.0));
+                (Frame::of_triangle(&c.x0[e]), scaled)
+            })
+            .collect();
         let mut lambda = 0.0;
         for it in 1..=max_iter {
             let norm = x.iter().flatten().map(|v| v * v).sum::<f64>().sqrt();
@@ -28,7 +37,7 @@ impl Model<f64> {
             }
             // y = M^-1/2 K M^-1/2 x.
             let z: Vec<[f64; 3]> = x.iter().zip(&sqrt_inv_m).map(|(v, s)| v.map(|c| c * s)).collect();
-            let kz = self.linear_stiffness_apply(&z);
+            let kz = self.linear_stiffness_apply(&z, &elements);
             let y: Vec<[f64; 3]> = kz
                 .iter()
                 .zip(&sqrt_inv_m)
@@ -88,8 +97,13 @@ impl Model<f64> {
     }
 
     /// `K z` for the linearised model (tets plus undamaged penalty in the
-    /// reference frames).
-    fn linear_stiffness_apply(&self, z: &[[f64; 3]]) -> Vec<[f64; 3]> {
+    /// reference frames), given each cohesive element's reference frame and
+    /// scaled penalty.
+    fn linear_stiffness_apply(
+        &self,
+        z: &[[f64; 3]],
+        elements: &[(Frame<f64>, Penalty<f64>)],
+    ) -> Vec<[f64; 3]> {
         let (lambda, mu) = self.elastic.lame();
         let mut out = vec![[0.0; 3]; z.len()];
         for (tet, g) in self.tets.iter().zip(&self.geo) {
@@ -100,19 +114,16 @@ impl Model<f64> {
                 }
             }
         }
-        let penalty = Penalty::of(&self.law.params());
         let c = &self.cohesive;
         let gauss = rule::gauss::<f64>();
-        for (e, nodes) in c.nodes.iter().enumerate() {
-            let frame = Frame::of_triangle(&c.x0[e]);
+        for ((nodes, (frame, penalty)), w) in c.nodes.iter().zip(elements).zip(&c.weight) {
             let jump: [[f64; 3]; 3] =
                 [0, 1, 2].map(|k| [0, 1, 2].map(|d| z[nodes[3 + k] as usize][d] - z[nodes[k] as usize][d]));
-            let t = c.integration.points(&gauss, jump).map(|d| {
-                penalty
-                    .scaled(c.scale.get(e).copied().unwrap_or(1.0))
-                    .traction_in(&frame, d)
-            });
-            let f = c.integration.spread(&gauss, c.weight[e], &t);
+            let t = c
+                .integration
+                .points(&gauss, jump)
+                .map(|d| penalty.traction_in(frame, d));
+            let f = c.integration.spread(&gauss, *w, &t);
             for (v, fv) in nodes.iter().zip(&f) {
                 for d in 0..3 {
                     out[*v as usize][d] += fv[d];
