@@ -23,8 +23,10 @@ use crate::Error;
 
 /// The file's first bytes.
 pub const MAGIC: &[u8; 8] = b"HFDEMCKP";
-/// The format version this build writes and reads.
-pub const VERSION: u32 = 1;
+/// The format version this build writes and reads. Version 2 added the
+/// energies' count of damaged points in contact; a version-1 file is
+/// refused with its version.
+pub const VERSION: u32 = 2;
 /// Bytes before the payload: magic, version, length.
 const HEADER: usize = 8 + 4 + 8;
 

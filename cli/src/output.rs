@@ -46,13 +46,17 @@ pub struct EnergyRow {
     /// `external - (tets + cohesive + kinetic + dissipated)`, relative to
     /// the largest of those terms seen so far.
     pub balance_error: f64,
+    /// Damaged cohesive points in penalty contact (closed normal
+    /// opening): where they are, the balance carries the contact's
+    /// integration error (docs/theory.md#why-the-rate-study-stops-at-the-post-peak-drop).
+    pub damaged_closed: usize,
 }
 
 /// The stress-strain record as CSV (energy columns empty where not computed).
 pub fn rows_csv(rows: &[Row]) -> String {
     let mut out = String::from(
         "step,time_s,strain,stress_mpa,bottom_stress_mpa,damaged_facets,failed_facets,\
-         external_work_nmm,tet_energy_nmm,cohesive_energy_nmm,kinetic_energy_nmm,dissipated_nmm,balance_error\n",
+         external_work_nmm,tet_energy_nmm,cohesive_energy_nmm,kinetic_energy_nmm,dissipated_nmm,balance_error,damaged_closed_points\n",
     );
     for r in rows {
         let _ = write!(
@@ -64,11 +68,17 @@ pub fn rows_csv(rows: &[Row]) -> String {
             Some(e) => {
                 let _ = writeln!(
                     out,
-                    ",{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.6e}",
-                    e.external, e.tets, e.cohesive, e.kinetic, e.dissipated, e.balance_error
+                    ",{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.6e},{}",
+                    e.external,
+                    e.tets,
+                    e.cohesive,
+                    e.kinetic,
+                    e.dissipated,
+                    e.balance_error,
+                    e.damaged_closed
                 );
             }
-            None => out.push_str(",,,,,,\n"),
+            None => out.push_str(",,,,,,,\n"),
         }
     }
     out

@@ -74,6 +74,7 @@ fn compare<T: Real + Scalar>(mut batched: Model<T>, bitwise: bool) -> (usize, f6
             true,
         );
         assert_eq!(ca.rejected, cb.rejected, "scale {scale}");
+        assert_eq!(ea.damaged_closed, eb.damaged_closed, "scale {scale}");
         let fmax = fb.iter().flatten().fold(0.0f64, |a, b| a.max(b.to_f64().abs()));
         let diff = fa
             .iter()

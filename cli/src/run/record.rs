@@ -48,6 +48,7 @@ impl StressStrain {
             kinetic: e.kinetic,
             dissipated: e.dissipated,
             balance_error: s.balance_error,
+            damaged_closed: e.damaged_closed,
         });
         self.rows.push(Row {
             step: s.step,
@@ -109,6 +110,7 @@ impl<T: Real> Observer<T> for StressStrain {
             ] {
                 w.f64(x);
             }
+            w.u64(e.damaged_closed as u64);
         }
     }
 
@@ -134,6 +136,7 @@ impl<T: Real> Observer<T> for StressStrain {
                 kinetic: r.f64("row kinetic energy")?,
                 dissipated: r.f64("row dissipated energy")?,
                 balance_error: r.f64("row balance error")?,
+                damaged_closed: r.usize("row damaged points in contact")?,
             };
             row.energy = some.then_some(e);
             self.rows.push(row);

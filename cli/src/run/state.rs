@@ -102,9 +102,18 @@ impl StepState {
 pub fn save_energy(w: &mut Writer, e: Option<Energy>) {
     w.bool(e.is_some());
     let e = e.unwrap_or_default();
-    for x in [e.tets, e.cohesive, e.kinetic, e.dissipated, e.other, e.inserted] {
+    for x in [
+        e.tets,
+        e.cohesive,
+        e.kinetic,
+        e.dissipated,
+        e.other,
+        e.inserted,
+        e.driven,
+    ] {
         w.f64(x);
     }
+    w.u64(e.damaged_closed as u64);
 }
 
 /// The optional energy account [`save_energy`] wrote.
@@ -117,6 +126,8 @@ pub fn restore_energy(r: &mut Reader<'_>) -> Result<Option<Energy>, Error> {
         dissipated: r.f64("dissipated energy")?,
         other: r.f64("other energy")?,
         inserted: r.f64("inserted energy")?,
+        driven: r.f64("contributors' work")?,
+        damaged_closed: r.usize("damaged points in contact")?,
     };
     Ok(some.then_some(e))
 }

@@ -31,6 +31,9 @@ impl<T: Real> Model<T> {
         };
         if !self.contributors.is_empty() {
             e.other = self.contributors.add_forces(&self.u, &mut self.force, energy);
+            if energy {
+                e.driven = self.contributors.work();
+            }
         }
         e.inserted = self.inserted_energy;
         (e, rejected)
@@ -126,6 +129,7 @@ impl<T: Real> Model<T> {
                 cohesive::forces(law, arrays.chunk(part.cohesive.clone(), w.own), u, forces, energy);
             out.cohesive = e.elastic;
             out.dissipated = e.dissipated;
+            out.damaged_closed = e.damaged_closed;
             let (e, crossing) = cohesive::forces(
                 law,
                 arrays.chunk(part.cross_cohesive.clone(), w.cross),
@@ -135,6 +139,7 @@ impl<T: Real> Model<T> {
             );
             out.cohesive += e.elastic;
             out.dissipated += e.dissipated;
+            out.damaged_closed += e.damaged_closed;
             (out, own.rejected + crossing.rejected)
         };
         let parallel = self.parts.len() >= PARALLEL_PARTS;
@@ -175,6 +180,7 @@ impl<T: Real> Model<T> {
             total.tets += e.tets;
             total.cohesive += e.cohesive;
             total.dissipated += e.dissipated;
+            total.damaged_closed += e.damaged_closed;
             rejected += r;
         }
         if !energy {
@@ -256,6 +262,7 @@ impl<T: Real> Model<T> {
             total.tets += r.energy.tets;
             total.cohesive += r.energy.cohesive;
             total.dissipated += r.energy.dissipated;
+            total.damaged_closed += r.energy.damaged_closed;
             rejected += r.rejected;
         }
         if results.iter().any(|r| r.slow_tets > 0) {
@@ -337,6 +344,7 @@ impl<T: Real> Model<T> {
         };
         let parallel = self.parts.len() >= PARALLEL_PARTS;
         central_difference::advance(nodes, &mut self.constraints, dt, v_top, parallel);
+        self.contributors.advance(dt);
     }
 }
 

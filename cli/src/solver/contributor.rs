@@ -43,6 +43,15 @@ pub trait Contributor: core::fmt::Debug + Send + Sync {
     /// `force`; with `energy`, returns what it stores and dissipates
     /// (N mm), else 0.
     fn add_forces(&mut self, u: &[[f64; 3]], force: &mut dyn NodeForceSink, energy: bool) -> f64;
+    /// Moves whatever it drives by one step `dt` (s), after the nodes
+    /// moved ([`crate::solver::Model::advance`]); nothing by default.
+    fn advance(&mut self, _dt: f64) {}
+    /// Work done on the model by what it drives so far (N mm), booked on
+    /// the supplied side of the balance ([`crate::solver::Energy::driven`]);
+    /// 0 by default.
+    fn work(&self) -> f64 {
+        0.0
+    }
     /// Adds `K z` of its linearisation at rest to `out` (the power
     /// iteration of the critical step).
     fn stiffness_apply(&self, z: &[[f64; 3]], out: &mut [[f64; 3]]);
@@ -81,6 +90,18 @@ impl Contributors {
             .iter_mut()
             .map(|c| c.add_forces(u, &mut sink, energy))
             .sum()
+    }
+
+    /// Every contributor's [`Contributor::advance`], in order.
+    pub fn advance(&mut self, dt: f64) {
+        for c in &mut self.0 {
+            c.advance(dt);
+        }
+    }
+
+    /// The sum of their [`Contributor::work`], in order.
+    pub fn work(&self) -> f64 {
+        self.0.iter().map(|c| c.work()).sum()
     }
 
     /// See [`Contributor::stiffness_apply`].

@@ -54,6 +54,14 @@ pub struct Energy {
     /// which the external work does not supply; zero otherwise.
     #[serde(skip_serializing_if = "is_zero")]
     pub inserted: f64,
+    /// Work done on the model by the contributors' prescribed motions
+    /// (a platen's travel, [`super::platen`]), supplied like the external
+    /// work; zero otherwise.
+    #[serde(skip_serializing_if = "is_zero")]
+    pub driven: f64,
+    /// Damaged cohesive points in penalty contact (closed normal
+    /// opening), [`super::cohesive::CohesiveEnergy::damaged_closed`].
+    pub damaged_closed: usize,
 }
 
 /// For [`Energy::other`]'s serialization.
@@ -67,10 +75,10 @@ impl Energy {
         self.tets + self.cohesive + self.kinetic + self.dissipated + self.other
     }
 
-    /// What supplied it, given the external work `work` (N mm): the work
-    /// and the energy brought in by insertion.
+    /// What supplied it, given the external work `work` (N mm): the work,
+    /// the energy brought in by insertion and the contributors' work.
     pub fn supplied(&self, work: f64) -> f64 {
-        work + self.inserted
+        work + self.inserted + self.driven
     }
 }
 

@@ -56,6 +56,7 @@ pub mod faces;
 pub mod lanes;
 pub mod layout;
 pub mod model;
+pub mod platen;
 pub mod solid;
 pub mod stability;
 pub mod team;

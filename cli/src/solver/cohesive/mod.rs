@@ -98,6 +98,12 @@ pub struct CohesiveEnergy {
     pub elastic: f64,
     /// Dissipated energy.
     pub dissipated: f64,
+    /// Points with damage (D > 0) whose normal opening is closed: in
+    /// penalty contact, where the explicit step integrates the switch from
+    /// the secant (1 - D) K1 to the full K1
+    /// (docs/theory.md#why-the-rate-study-stops-at-the-post-peak-drop).
+    /// Counted with the energies only.
+    pub damaged_closed: usize,
 }
 
 /// Counters from one force evaluation.
@@ -358,6 +364,7 @@ pub fn forces_by<T: Real, const B: usize>(
                         };
                         out.elastic += (w * stored).to_f64();
                         out.dissipated += (w * st.dissipated).to_f64();
+                        out.damaged_closed += usize::from(st.damage > T::ZERO && o.normal < T::ZERO);
                     }
                 }
                 // An extrinsic element has no elastic branch to take.
@@ -417,6 +424,10 @@ pub fn forces_reference<T: Real + hfdem_kernel::nalgebra::Scalar>(
         if energy {
             out.elastic += r.recoverable.to_f64();
             out.dissipated += r.dissipated.to_f64();
+            // A closed point's normal traction is K1 d1 < 0, an open one's >= 0.
+            out.damaged_closed += (0..POINTS)
+                .filter(|&g| r.state[g].damage > T::ZERO && r.traction[g].normal < T::ZERO)
+                .count();
         }
     }
     (out, counts)
@@ -625,6 +636,27 @@ mod tests {
                 }
                 assert!((e_fast.elastic - e_kernel.elastic).abs() <= 1e-12 * e_kernel.elastic);
             }
+        }
+    }
+
+    #[test]
+    fn damaged_points_in_contact_are_counted_works() {
+        // Closed undamaged, opened past onset (damaged, open), closed
+        // again (damaged, in contact): 0, 0, then every point.
+        let law = CohesiveLaw::new(LawParams::PAPER, Softening::Linear).unwrap();
+        for rule in [Rule::Nodal, Rule::Gauss] {
+            let mut c = one(rule);
+            let mut counts = Vec::new();
+            for dz in [-1e-6, 3e-5, -1e-6] {
+                let mut u = vec![[0.0; 3]; 6];
+                for node in u.iter_mut().skip(3) {
+                    node[2] = dz;
+                }
+                let (_, e) = eval_with(&law, &mut c, &u);
+                counts.push(e.damaged_closed);
+            }
+            assert!(c.state[0].damage > 0.0 && c.state[0].damage < 1.0, "{rule:?}");
+            assert_eq!(counts, [0, 0, POINTS], "{rule:?}");
         }
     }
 }

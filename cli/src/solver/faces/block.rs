@@ -282,5 +282,6 @@ fn slow_element<'a, T: Real>(
     );
     out.energy.cohesive += en.elastic;
     out.energy.dissipated += en.dissipated;
+    out.energy.damaged_closed += en.damaged_closed;
     out.rejected += counts.rejected;
 }
