@@ -387,7 +387,10 @@ fn a_killed_study_resumes_its_runs_from_their_checkpoints() {
             child.try_wait().unwrap().is_none(),
             "the study finished before it could be killed"
         );
-        assert!(started.elapsed() < Duration::from_secs(120));
+        // A watchdog only: the loop also ends when the study does (the
+        // assertion above); 120 s was too short for a debug build beside
+        // two busy cores.
+        assert!(started.elapsed() < Duration::from_secs(1200));
         std::thread::sleep(Duration::from_micros(200));
     }
     std::thread::sleep(Duration::from_millis(3));

@@ -274,8 +274,8 @@ mod tests {
 
     impl NodeForceSink for Sink {
         fn add(&mut self, node: usize, f: [f64; 3]) {
-            for d in 0..3 {
-                self.0[node][d] += f[d];
+            for (x, fd) in self.0[node].iter_mut().zip(f) {
+                *x += fd;
             }
         }
     }
