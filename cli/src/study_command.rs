@@ -38,10 +38,10 @@ pub enum StudyKind {
     /// Intrinsic against extrinsic cohesive elements (same facet strengths) and the conforming run, on Table 2 meshes.
     #[command(mut_arg("realizations", |a| a.default_value("1")))]
     Insertion(InsertionArgs),
-    /// Strength models x cohesive laws against mesh size (Table 2 cases and finer), with the rate check; 5 realizations and v0 = 100 mm/s unless told.
+    /// Strength models x cohesive laws against mesh size (Table 2 cases and finer), with the rate check; 5 realizations and v0 = 50 mm/s unless told.
     #[command(
         mut_arg("realizations", |a| a.default_value("5")),
-        mut_arg("v0", |a| a.help("Top velocity v0 (mm/s); default: 100 on the built-in scene, the scene's own with --scene"))
+        mut_arg("v0", |a| a.help("Top velocity v0 (mm/s); default: 50 on the built-in scene, the scene's own with --scene"))
     )]
     Convergence(ConvergenceArgs),
     /// Dynamic tension across strain rates (linear start, both ends driven) with fragment statistics against the rate laws; 5 realizations unless told.
@@ -245,10 +245,10 @@ pub struct RateArgs {
 }
 
 /// Options of `hfdem study convergence` (5 realizations on the cases
-/// unless `--realizations`; v0 = 100 mm/s unless `--v0` or `--scene`).
+/// unless `--realizations`; v0 = 50 mm/s unless `--v0` or `--scene`).
 #[derive(Debug, Clone, clap::Args)]
 pub struct ConvergenceArgs {
-    /// Common options (`--v0`: the study's v0, default 100 mm/s on the
+    /// Common options (`--v0`: the study's v0, default 50 mm/s on the
     /// built-in scene and the scene's own with `--scene`).
     #[command(flatten)]
     pub common: CommonArgs,

@@ -14,14 +14,17 @@ use crate::scene::{FlawScene, InitialVelocity, InsertedLaw, Insertion, PenaltyMo
 use crate::study::spec::{Ensemble, RunSpec, tag};
 
 /// The study's top velocity v0 (mm/s) when neither `--v0` nor `--scene`
-/// sets one: the setting the speed-against-error study recommends.
-pub const STUDY_VELOCITY: f64 = 100.0;
+/// sets one. The speed-against-error study recommended 100 mm/s, but at
+/// 100 mm/s the rate check missed its 1 % bar on Case 3 paper-intrinsic
+/// (+1.2 % against 1 mm/s, studies/README.md); 50 mm/s is the setting
+/// the study moved to (studies/convergence-v100/ keeps the 100 mm/s runs).
+pub const STUDY_VELOCITY: f64 = 50.0;
 
 /// The study's initial velocity when neither `--initial` nor `--scene`
 /// sets one: the field of the uniform strain rate, so that no start-up
 /// wave runs through the specimen. From rest, v0 = 100 mm/s missed the
 /// 1 % bar of the rate check on two meshes (+1.5 % and +1.1 %, docs in
-/// studies/README.md); with this start every pair measured held it.
+/// studies/README.md).
 pub const STUDY_INITIAL: InitialVelocity = InitialVelocity::Linear;
 
 /// Where the facet strengths come from.
