@@ -183,8 +183,9 @@ impl Default for History {
 /// decreases, no state component is NaN, no traction is NaN, and a
 /// rejected point keeps its state; the same through the scaled entry
 /// point with a penalty scale per point, which at scale 1 gives the
-/// unscaled result. Panics (which the fuzzer reports) if
-/// an invariant breaks.
+/// unscaled result, and with a pressure-dependent shear onset (a shear
+/// friction in [0, 2], which at 0 gives the paper's law). Panics (which
+/// the fuzzer reports) if an invariant breaks.
 pub fn damage_monotone(data: &[u8]) {
     let mut b = Bytes::new(data);
     let (params, softening) = law_params(&mut b);
@@ -205,6 +206,14 @@ pub fn damage_monotone(data: &[u8]) {
         if scales[i] == 1.0 {
             assert_eq!(plain[i], scaled[i], "a unit scale changed point {i}");
         }
+    }
+    // The pressure-dependent shear onset, mu in [0, 2] (0 where the input
+    // is exhausted, which must give the paper's law bit for bit).
+    let mu = 2.0 * b.signed_unit().abs();
+    let friction = law.with_shear_friction(mu).expect("mu finite and non-negative");
+    let rubbed = monotone_pass(&friction, &strengths, None, &steps);
+    if mu == 0.0 {
+        assert_eq!(plain, rubbed, "a zero shear friction changed the law");
     }
 }
 

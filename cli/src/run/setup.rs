@@ -164,7 +164,7 @@ pub fn facet_strengths(
     cmesh: &CohesiveMesh,
     scale: &[f64],
 ) -> Result<(CohesiveLaw<f64>, FacetStrengths), Error> {
-    let law = CohesiveLaw::new(scene.cohesive.params(), scene.cohesive.softening())?;
+    let law = scene.cohesive.law()?;
     let mut strength = match scene.strength_model {
         StrengthModel::Weibull => {
             let weibull = Weibull::new(scene.weibull.params())?;

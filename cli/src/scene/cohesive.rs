@@ -1,6 +1,6 @@
 //! The cohesive law (Table 1) and where and how its elements are integrated.
 
-use hfdem_kernel::{LawParams, MixedMode, Softening};
+use hfdem_kernel::{CohesiveLaw, LawError, LawParams, MixedMode, Softening};
 use serde::{Deserialize, Serialize};
 
 use crate::insertion::Region;
@@ -95,6 +95,10 @@ fn is_default_alpha(a: &f64) -> bool {
     *a == PENALTY_ALPHA
 }
 
+fn is_zero(x: &f64) -> bool {
+    *x == 0.0
+}
+
 /// Softening branch, by name.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -176,6 +180,12 @@ pub struct CohesiveScene {
     /// used with `penalty = "scaled"`).
     #[serde(skip_serializing_if = "is_default_alpha")]
     pub penalty_alpha: f64,
+    /// mu of the pressure-dependent (Mohr-Coulomb) shear onset: a closed
+    /// facet under contact pressure p has shear strength tau_s + mu p, its
+    /// shear law stretched to match (docs/theory.md#pressure-dependent-shear-onset).
+    /// 0 (default): the paper's law. Intrinsic insertion only.
+    #[serde(skip_serializing_if = "is_zero")]
+    pub shear_friction: f64,
 }
 
 impl Default for CohesiveScene {
@@ -197,6 +207,7 @@ impl Default for CohesiveScene {
             inserted_law: InsertedLaw::Rigid,
             penalty: PenaltyModel::Table,
             penalty_alpha: PENALTY_ALPHA,
+            shear_friction: 0.0,
         }
     }
 }
@@ -217,6 +228,11 @@ impl CohesiveScene {
                 MixedModeScene::BenzeggaghKenane => MixedMode::BenzeggaghKenane,
             },
         }
+    }
+
+    /// The kernel's law of these parameters, with the shear friction.
+    pub fn law(&self) -> Result<CohesiveLaw<f64>, LawError> {
+        CohesiveLaw::new(self.params(), self.softening())?.with_shear_friction(self.shear_friction)
     }
 
     /// The kernel's softening.

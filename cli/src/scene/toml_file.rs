@@ -81,6 +81,17 @@ mod tests {
     }
 
     #[test]
+    fn shear_friction_round_trips_works() {
+        let default = toml::to_string(&Scene::default()).unwrap();
+        assert!(!default.contains("shear_friction"), "{default}");
+        let s = Scene::from_toml("[cohesive]\nshear_friction = 0.75\n", Path::new("f.toml")).unwrap();
+        assert_eq!(s.cohesive.law().unwrap().shear_friction(), 0.75);
+        let back = toml::to_string(&s).unwrap();
+        assert!(back.contains("shear_friction = 0.75"), "{back}");
+        assert_eq!(Scene::from_toml(&back, Path::new("f.toml")).unwrap(), s);
+    }
+
+    #[test]
     fn precision_round_trips_works() {
         let s = Scene::from_toml("precision = \"f32\"\n", Path::new("p.toml")).unwrap();
         assert_eq!(s.precision, Precision::F32);
@@ -121,6 +132,12 @@ mod tests {
             (
                 "[cohesive]\nmixed_mode = \"benzeggagh_kenane\"\nexponent = 0.0\n",
                 "cohesive.exponent",
+            ),
+            ("[cohesive]\nshear_friction = -0.5\n", "cohesive.shear_friction"),
+            ("[cohesive]\nshear_friction = nan\n", "cohesive.shear_friction"),
+            (
+                "[cohesive]\nshear_friction = 0.5\ninsertion = \"extrinsic\"\n",
+                "cohesive.shear_friction",
             ),
         ];
         for (text, field) in cases {

@@ -164,7 +164,7 @@ impl Scene {
                 format!("{} must lie in (-1, 0.5)", m.poisson_ratio),
             ));
         }
-        hfdem_kernel::CohesiveLaw::new(self.cohesive.params(), self.cohesive.softening()).map_err(|e| {
+        self.cohesive.law().map_err(|e| {
             use hfdem_kernel::LawError as L;
             let field = match e {
                 L::NormalStiffness => "cohesive.normal_stiffness",
@@ -175,6 +175,7 @@ impl Scene {
                 L::ShearToughness => "cohesive.shear_toughness",
                 L::Exponent => "cohesive.exponent",
                 L::MixedMode => "cohesive.mixed_mode",
+                L::ShearFriction => "cohesive.shear_friction",
                 L::Range | L::SnapBack => "cohesive",
             };
             invalid(field, e.to_string())
@@ -272,6 +273,13 @@ impl Scene {
                     "extrinsic insertion has linear softening only (its law starts at the strength \
                      and has no elastic branch to pair with Eq. (2) as printed); use \"linear\" \
                      or cohesive.insertion = \"intrinsic\"",
+                ));
+            }
+            if self.cohesive.shear_friction != 0.0 {
+                return Err(invalid(
+                    "cohesive.shear_friction",
+                    "the pressure-dependent shear onset is a property of the intrinsic law; drop \
+                     shear_friction or use cohesive.insertion = \"intrinsic\"",
                 ));
             }
             if self.cohesive.mixed_mode != super::MixedModeScene::PowerLaw {

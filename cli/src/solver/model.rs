@@ -98,7 +98,8 @@ impl Model<f64> {
     /// capped to the f64 law's limit); the fast-path limits and elastic
     /// flags are recomputed in `U`. Fails if the law is not valid in `U`.
     pub fn cast<U: Real>(&self) -> Result<Model<U>, Error> {
-        let law = CohesiveLaw::new(self.law.params().cast::<U>(), self.law.softening())?;
+        let law = CohesiveLaw::new(self.law.params().cast::<U>(), self.law.softening())?
+            .with_shear_friction(U::from_f64(self.law.shear_friction()))?;
         let limit = law.strength_limit();
         let floor = limit * U::from_f64(MIN_STRENGTH_FRACTION);
         let c = &self.cohesive;

@@ -102,7 +102,36 @@ impl<T: Real> CohesiveLaw<T> {
             k2_over_gs,
             strength_limit,
             min_strength,
+            shear_friction: T::ZERO,
         })
+    }
+
+    /// The law with a pressure-dependent (Mohr-Coulomb) shear onset: a
+    /// point closed under the contact pressure `p = K1 <-d1>` (undamaged,
+    /// scaled penalty included) has the shear strength `tau_s + mu p`
+    /// instead of `tau_s = s tau_0/sigma_0` (Eqs. 3-4 in compression, where
+    /// the mode mix is pure shear), and its whole shear softening law is
+    /// stretched by the same factor `r = 1 + mu p / tau_s`: onset and final
+    /// opening both times `r`, so the shear toughness under that pressure
+    /// is `r^2 G_shear_c` and `delta_c / delta_s^0` (the snap-back margin)
+    /// is unchanged. Open points (`d1 >= 0`) are untouched, and so is the
+    /// law with `mu = 0`, the paper's and the default
+    /// (docs/theory.md#pressure-dependent-shear-onset).
+    ///
+    /// `mu` must be finite and `>= 0` ([`LawError::ShearFriction`]).
+    pub fn with_shear_friction(self, mu: T) -> Result<Self, LawError> {
+        if !(mu.is_finite() && mu >= T::ZERO) {
+            return Err(LawError::ShearFriction);
+        }
+        Ok(CohesiveLaw {
+            shear_friction: mu,
+            ..self
+        })
+    }
+
+    /// mu of [`Self::with_shear_friction`] (0 unless set).
+    pub fn shear_friction(&self) -> T {
+        self.shear_friction
     }
 
     /// The parameters the law was built from.

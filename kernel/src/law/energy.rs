@@ -22,12 +22,16 @@ impl<T: Real> CohesiveLaw<T> {
 
     /// Eqs. (5)-(6): the toughness `G1 + Gs` dissipated by a facet of
     /// strength `strength` under proportional loading in the mode mix of
-    /// `opening`, `(K1 n^2 + K2 m^2) dm0 dc / 2` (linear softening).
+    /// `opening`, `(K1 n^2 + K2 m^2) dm0 dc / 2` (linear softening); under
+    /// contact pressure with a shear friction, `r^2` times the shear
+    /// toughness ([`Self::with_shear_friction`]).
     pub fn mixed_toughness(&self, strength: T, opening: &Opening<T>) -> T {
         let (d1, ds) = self.pure_onsets(strength);
         let (n, m, _) = Self::direction(opening);
+        let r = self.pressure_factor(opening.normal, ds);
         let dm0 = Self::onset_dir(d1, ds, n, m);
-        let dc = self.final_dir(dm0, n, m);
+        let dc = self.final_dir(dm0, n, m) * r;
+        let dm0 = dm0 * r;
         let k_eff = n * n * self.params.normal_stiffness + m * m * self.params.shear_stiffness;
         T::HALF * k_eff * dm0 * dc
     }

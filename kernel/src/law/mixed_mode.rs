@@ -95,20 +95,40 @@ impl<T: Real> CohesiveLaw<T> {
         }
     }
 
+    /// The stretch `r` of the shear law under contact pressure (Eqs. 3-4
+    /// with the Mohr-Coulomb onset of [`CohesiveLaw::with_shear_friction`]):
+    /// `r = 1 + mu K1 <-d1> / (K2 ds)` for the normal opening `normal` and
+    /// the pure shear onset `ds` at the point's penalties (the scale of a
+    /// scaled penalty cancels: `p / tau_s = c K1 <-d1> / (c K2 ds)`);
+    /// exactly 1 for `mu = 0` or an open point, so that multiplying by it
+    /// leaves the paper's law bit for bit.
+    #[inline(always)]
+    pub(super) fn pressure_factor(&self, normal: T, ds: T) -> T {
+        if self.shear_friction > T::ZERO && normal < T::ZERO {
+            T::ONE
+                + self.shear_friction * (-normal) * self.params.normal_stiffness
+                    / (self.params.shear_stiffness * ds)
+        } else {
+            T::ONE
+        }
+    }
+
     /// Eqs. (3)-(4): mixed-mode onset opening of a facet of normal strength
     /// `strength` under the mode mix of `opening` (pure mode I if the
-    /// opening is zero; pure shear if `d1 <= 0`).
+    /// opening is zero; pure shear if `d1 <= 0`, stretched by the contact
+    /// pressure if the law has a shear friction).
     pub fn onset_opening(&self, strength: T, opening: &Opening<T>) -> T {
         let (d1, ds) = self.pure_onsets(strength);
         let (n, m, _) = Self::direction(opening);
-        Self::onset_dir(d1, ds, n, m)
+        Self::onset_dir(d1, ds, n, m) * self.pressure_factor(opening.normal, ds)
     }
 
     /// Eq. (5): final opening `delta_c` of a facet of normal strength
-    /// `strength` under the mode mix of `opening`, for linear softening.
+    /// `strength` under the mode mix of `opening`, for linear softening
+    /// (stretched like the onset under contact pressure).
     pub fn final_opening(&self, strength: T, opening: &Opening<T>) -> T {
         let (d1, ds) = self.pure_onsets(strength);
         let (n, m, _) = Self::direction(opening);
-        self.final_dir(Self::onset_dir(d1, ds, n, m), n, m)
+        self.final_dir(Self::onset_dir(d1, ds, n, m), n, m) * self.pressure_factor(opening.normal, ds)
     }
 }

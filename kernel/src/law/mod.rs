@@ -31,6 +31,8 @@ mod state;
 mod update;
 
 #[cfg(test)]
+mod friction_tests;
+#[cfg(test)]
 mod scaled_tests;
 #[cfg(test)]
 mod tests;
@@ -54,4 +56,7 @@ pub struct CohesiveLaw<T> {
     k2_over_gs: T,
     strength_limit: T,
     min_strength: T,
+    /// mu of the pressure-dependent shear onset (0: the paper's law), see
+    /// [`CohesiveLaw::with_shear_friction`].
+    shear_friction: T,
 }

@@ -35,6 +35,9 @@ pub enum LawError {
     /// The final opening would not exceed the onset opening (a snap-back
     /// law): `2 G1c K1 <= sigma_0^2 (1 + MIN_SOFTENING)` or the same in shear.
     SnapBack,
+    /// `shear_friction` (mu of the pressure-dependent shear onset) must be
+    /// finite and >= 0.
+    ShearFriction,
 }
 
 impl core::fmt::Display for LawError {
@@ -58,6 +61,7 @@ impl core::fmt::Display for LawError {
             LawError::SnapBack => {
                 "final opening not larger than onset opening (snap-back): need 2 G1c K1 > sigma_0^2 and 2 G_shear_c K2 > tau_0^2"
             }
+            LawError::ShearFriction => "`shear_friction` (mu of the pressure-dependent shear onset) must be finite and non-negative",
         })
     }
 }

@@ -22,7 +22,9 @@ impl<T: Real> CohesiveLaw<T> {
     }
 
     /// Eqs. (1)-(6): integrates one point from `old` to the opening
-    /// `opening` for a facet of normal strength `strength` (MPa).
+    /// `opening` for a facet of normal strength `strength` (MPa), with the
+    /// pressure-dependent shear onset of [`Self::with_shear_friction`]
+    /// when the law has one.
     ///
     /// Damage (Eq. 2, linear softening by default) is driven by the
     /// largest effective opening and never decreases; the onset (Eqs. 3-4)
@@ -124,8 +126,12 @@ impl<T: Real> CohesiveLaw<T> {
             ..*old
         };
         if de > T::ZERO {
+            // Under contact pressure with a shear friction the shear law
+            // is stretched by r (exactly 1 otherwise: the same bits).
+            let r = self.pressure_factor(opening.normal, ds);
             let dm0 = Self::onset_dir(d1, ds, n, m);
-            let dc = self.final_dir(dm0 * scale, n, m);
+            let dc = self.final_dir(dm0 * scale, n, m) * r;
+            let dm0 = dm0 * r;
             let trial = self.damage_at(dmax, dm0, dc);
             if trial > old.damage {
                 // Split the damage growth in two. (a) A change of mode mix
