@@ -633,8 +633,11 @@ mod tests {
         let slow = st3.scene(&run("paper-intrinsic", Mesh::Case(2), Some(1.0)));
         let twin = st3.scene(&run("paper-intrinsic", Mesh::Case(2), None));
         assert_eq!(slow.loading.velocity, 1.0);
-        assert!((slow.loading.ramp_time - 1e-4).abs() < 1e-15);
-        assert!((slow.loading.end_time - 2e-3).abs() < 1e-15);
+        // Stretched by the twin's v0 over the rate run's (1 mm/s).
+        let stretch = st3.ensemble.base.loading.velocity;
+        assert!(stretch > 1.0);
+        assert!((slow.loading.ramp_time - 1e-6 * stretch).abs() < 1e-15);
+        assert!((slow.loading.end_time - 2e-5 * stretch).abs() < 1e-15);
         assert_eq!(slow.loading.fast_velocity, 0.0);
         assert_eq!(slow.loading.end_strain, twin.loading.end_strain);
         assert_eq!(twin.loading, st3.ensemble.base.loading);
