@@ -5,7 +5,9 @@
 //! One file per part: `geometry.rs` (vector and simplex geometry),
 //! `facets.rs` (the pairing of faces into facets), `validation.rs`,
 //! `quality.rs` (the statistics), `spatial_order.rs` (the Morton order),
-//! `boxmesh.rs` (the box mesher, on [`delaunay`]) and `cases.rs` (the
+//! `jittered.rs` (jittered points, Delaunay without slivers, shared by the
+//! meshers), `boxmesh.rs` (the box mesher, on [`delaunay`]), `disk.rs`
+//! (the Brazilian disk, [`disk_mesh`]) and `cases.rs` (the
 //! Table 2 cases).
 //!
 //! Conventions used by every later stage (insertion, solver, output):
@@ -19,13 +21,16 @@
 mod boxmesh;
 mod cases;
 pub mod delaunay;
+mod disk;
 mod facets;
 mod geometry;
+mod jittered;
 mod quality;
 mod spatial_order;
 mod validation;
 
 pub use boxmesh::{BoxMethod, BoxSpec, box_mesh};
+pub use disk::{DiskSpec, disk_mesh, on_rim};
 pub use cases::{PAPER_CASES, PaperCase, paper_case};
 pub use facets::{BoundaryFace, FaceRef, Facets};
 pub use geometry::{bounding_box, cross, dot, tet_volume, triangle_area_normal};

@@ -10,7 +10,9 @@ use serde::Serialize;
 use crate::Error;
 use crate::gmsh::{ReadReport, read_msh};
 use crate::insertion::{Region, insert};
-use crate::mesh::{BoxMethod, BoxSpec, MeshStats, PAPER_CASES, TetMesh, box_mesh, paper_case};
+use crate::mesh::{
+    BoxMethod, BoxSpec, DiskSpec, MeshStats, PAPER_CASES, TetMesh, box_mesh, disk_mesh, paper_case,
+};
 use crate::vtu::{Encoding, Field, Vtu};
 
 /// Arguments of `hfdem mesh`.
@@ -38,6 +40,13 @@ pub struct MeshArgs {
     /// Cubes split into six tets instead of the unstructured mesh.
     #[arg(long)]
     pub structured: bool,
+    /// Mesh a Brazilian disk of this diameter (mm; axis y, loaded
+    /// diameter z) instead of a box; default `--h` D/16.
+    #[arg(long, value_name = "D", requires = "disk_thickness", conflicts_with_all = ["case", "mesh", "structured"])]
+    pub disk_diameter: Option<f64>,
+    /// Thickness of the Brazilian disk (mm).
+    #[arg(long, value_name = "T", requires = "disk_diameter")]
+    pub disk_thickness: Option<f64>,
     /// Read this Gmsh file (MSH 4.1 or 2.2, ASCII) instead of meshing a box.
     #[arg(long, value_name = "FILE.msh")]
     pub mesh: Option<PathBuf>,
@@ -56,6 +65,8 @@ pub struct MeshReport {
     pub source: String,
     /// The box spec, if the box mesher made it.
     pub spec: Option<BoxSpec>,
+    /// The disk spec, if the disk mesher made it.
+    pub disk: Option<DiskSpec>,
     /// The Table 2 case, if one was asked for.
     pub case: Option<u8>,
     /// The Table 2 target average facet area (mm^2), for `--case`.
@@ -77,9 +88,19 @@ pub struct MeshReport {
 /// Makes the mesh the arguments ask for.
 pub fn build(args: &MeshArgs) -> Result<(TetMesh, MeshReport), Error> {
     let t0 = Instant::now();
+    let mut disk = None;
     let (mesh, spec, gmsh, source) = if let Some(path) = &args.mesh {
         let g = read_msh(path)?;
         (g.mesh, None, Some(g.report), path.display().to_string())
+    } else if let (Some(d), Some(t)) = (args.disk_diameter, args.disk_thickness) {
+        let spec = DiskSpec {
+            diameter: d,
+            thickness: t,
+            h: args.h.unwrap_or(d / 16.0),
+            seed: args.seed,
+        };
+        disk = Some(spec);
+        (disk_mesh(&spec)?, None, None, "disk mesher".to_string())
     } else {
         let mut spec = match args.case {
             Some(c) => paper_case(c, args.seed)?,
@@ -109,6 +130,7 @@ pub fn build(args: &MeshArgs) -> Result<(TetMesh, MeshReport), Error> {
     let report = MeshReport {
         source,
         spec,
+        disk,
         case: args.case,
         target_facet_area: args.case.and_then(|c| {
             PAPER_CASES
@@ -137,6 +159,17 @@ pub fn format_report(r: &MeshReport) -> String {
             o,
             "  box {} x {} x {} mm, h = {} mm, seed {}, {:?}",
             spec.lx, spec.ly, spec.lz, spec.h, spec.seed, spec.method
+        );
+    }
+    if let Some(d) = &r.disk {
+        let _ = writeln!(
+            o,
+            "  disk D = {} mm, t = {} mm (axis y, loaded diameter z), h = {} mm, seed {}; volume {:+.2} % of pi D^2 t / 4",
+            d.diameter,
+            d.thickness,
+            d.h,
+            d.seed,
+            100.0 * (s.volume / (std::f64::consts::PI * d.diameter * d.diameter * d.thickness / 4.0) - 1.0)
         );
     }
     if let Some(g) = &r.gmsh {

@@ -19,22 +19,14 @@
 //! around its main diagonal (Kuhn/Freudenthal); facets on a few planes only.
 
 use rand_chacha::ChaCha12Rng;
-use rand_core::{Rng, SeedableRng};
+use rand_core::SeedableRng;
 use serde::Serialize;
 
 use super::TetMesh;
-use super::delaunay::{self, DelaunayError};
 use super::geometry::tet_volume;
-use super::quality::dihedral_angles;
-use super::spatial_order::morton_codes;
+use super::jittered::{JITTER, signed_unit, tetrahedralize_without_slivers};
 use crate::Error;
 
-/// Maximum jitter, as a fraction of the lattice spacing, per axis.
-pub const JITTER: f64 = 0.2;
-/// Tets with a dihedral angle below this (degrees) are treated as slivers.
-pub const SLIVER_DEG: f64 = 15.0;
-/// At most this many re-jitter rounds to remove slivers.
-pub const SLIVER_ROUNDS: usize = 30;
 /// Weight of the cell aspect ratio against the cell volume error when
 /// choosing the number of cells per axis.
 pub const ASPECT_WEIGHT: f64 = 0.5;
@@ -182,11 +174,6 @@ fn structured(n: [usize; 3], a: [f64; 3], l: [f64; 3]) -> TetMesh {
     TetMesh { nodes, tets, tags }
 }
 
-/// Uniform number in [-1, 1).
-fn signed_unit(rng: &mut ChaCha12Rng) -> f64 {
-    (rng.next_u64() >> 11) as f64 * (2.0 / 9_007_199_254_740_992.0) - 1.0
-}
-
 fn unstructured(n: [usize; 3], a: [f64; 3], l: [f64; 3], seed: u64) -> Result<TetMesh, Error> {
     // Base positions and which axes may move.
     let mut base: Vec<[f64; 3]> = Vec::new();
@@ -225,63 +212,15 @@ fn unstructured(n: [usize; 3], a: [f64; 3], l: [f64; 3], seed: u64) -> Result<Te
         .zip(&free)
         .map(|(&b, &f)| jitter(b, f, &mut rng))
         .collect();
-    // Insertion order along a Morton curve: `order[r]` is the point inserted r-th.
-    let codes = morton_codes(&base);
-    let mut order: Vec<usize> = (0..base.len()).collect();
-    order.sort_unstable_by_key(|&i| (codes[i], i));
-    let freedom = |i: usize| free[i].iter().filter(|&&f| f).count();
-    let min_dihedral = |p: [[f64; 3]; 4]| dihedral_angles(p).into_iter().fold(f64::INFINITY, f64::min);
-    let sliver = SLIVER_DEG.to_radians();
-    let mut tets;
-    let mut round = 0;
-    loop {
-        let sorted: Vec<[f64; 3]> = order.iter().map(|&i| pts[i]).collect();
-        tets = delaunay::tetrahedralize(&sorted).map_err(|e| Error::Mesh {
-            element: "box mesh".into(),
-            reason: match e {
-                DelaunayError::NotFinite(i) => format!("point {} is not finite", order[i]),
-                DelaunayError::Duplicate(i, j) => {
-                    format!("points {} and {} coincide", order[i], order[j])
-                }
-                DelaunayError::Degenerate => "degenerate point set".into(),
-            },
-        })?;
-        for t in &mut tets {
-            *t = t.map(|v| order[v as usize] as u32);
-        }
-        if round == SLIVER_ROUNDS {
-            break;
-        }
-        let mut moved = vec![false; pts.len()];
-        let mut any = false;
-        for t in &tets {
-            let q = t.map(|v| pts[v as usize]);
-            if min_dihedral(q) >= sliver {
-                continue;
-            }
-            if t.iter().any(|&v| moved[v as usize]) {
-                any = true;
-                continue;
-            }
-            let best = t.iter().map(|&v| freedom(v as usize)).max().unwrap_or(0);
-            let cands: Vec<u32> = t
-                .iter()
-                .copied()
-                .filter(|&v| freedom(v as usize) == best)
-                .collect();
-            if best == 0 || cands.is_empty() {
-                continue;
-            }
-            let v = cands[round % cands.len()] as usize;
-            pts[v] = jitter(base[v], free[v], &mut rng);
-            moved[v] = true;
-            any = true;
-        }
-        if !any {
-            break;
-        }
-        round += 1;
-    }
+    let freedom: Vec<usize> = free.iter().map(|f| f.iter().filter(|&&x| x).count()).collect();
+    let tets = tetrahedralize_without_slivers(
+        "box mesh",
+        &base,
+        &mut pts,
+        &freedom,
+        |v| jitter(base[v], free[v], &mut rng),
+        |_| false,
+    )?;
     let tags = vec![0; tets.len()];
     Ok(TetMesh {
         nodes: pts,
@@ -337,4 +276,49 @@ mod tests {
         };
         assert!(box_mesh(&spec).unwrap_err().to_string().contains("ly"));
     }
+}
+
+#[cfg(test)]
+mod fingerprint {
+    use super::*;
+    use crate::mesh::paper_case;
+
+    /// FNV-1a over the node coordinates' bits and the tets' node indices.
+    pub(crate) fn hash(m: &TetMesh) -> u64 {
+        let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+        let mut eat = |x: u64| {
+            for b in x.to_le_bytes() {
+                h ^= b as u64;
+                h = h.wrapping_mul(0x100_0000_01b3);
+            }
+        };
+        for p in &m.nodes {
+            p.iter().for_each(|c| eat(c.to_bits()));
+        }
+        for t in &m.tets {
+            t.iter().for_each(|&v| eat(v as u64));
+        }
+        h
+    }
+
+    /// The box mesher's output on the default Case meshes (seed 1), bit for
+    /// bit as it was before the jittered-lattice machinery was shared with
+    /// the disk mesher.
+    #[test]
+    fn box_meshes_unchanged_by_the_shared_jitter_works() {
+        let got: Vec<(u8, usize, u64)> = (1..=3)
+            .map(|c| {
+                let m = box_mesh(&paper_case(c, 1).unwrap()).unwrap();
+                (c, m.tets.len(), hash(&m))
+            })
+            .collect();
+        println!("{got:?}");
+        assert_eq!(got, EXPECTED);
+    }
+
+    const EXPECTED: &[(u8, usize, u64)] = &[
+        (1, 681, 3853477379324576846),
+        (2, 3478, 3178801779196445769),
+        (3, 10117, 4093284169838469486),
+    ];
 }
