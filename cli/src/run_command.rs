@@ -45,6 +45,13 @@ pub struct RunArgs {
     /// Scalar type of the explicit loop's element arithmetic.
     #[arg(long, value_enum)]
     pub precision: Option<Precision>,
+    /// The Brazilian disk test (docs/theory.md#brazilian-disk): without a
+    /// file the built-in default disk scene (D = 4 mm, t = 2 mm, h = D/16,
+    /// platens closing at 100 mm/s); a file without `[disk]` gets the
+    /// default one. A scene file with `[disk]` runs the disk without it.
+    /// `--v0` sets the platens' closing speed.
+    #[arg(long, conflicts_with_all = ["case", "mesh", "resume"])]
+    pub disk: bool,
     /// Print the built-in default scene as TOML and exit.
     #[arg(long)]
     pub print_scene: bool,
@@ -62,10 +69,14 @@ pub struct RunArgs {
 
 /// The scene after applying the flags.
 pub fn scene(args: &RunArgs) -> Result<Scene, Error> {
-    let mut s = match &args.scene {
-        Some(path) => Scene::read(path)?,
-        None => Scene::default(),
+    let mut s = match (&args.scene, args.disk) {
+        (Some(path), _) => Scene::read(path)?,
+        (None, false) => Scene::default(),
+        (None, true) => Scene::default_disk(),
     };
+    if args.disk && s.disk.is_none() {
+        s.disk = Some(crate::scene::DiskScene::default());
+    }
     if let Some(c) = args.case {
         s.mesh.case = c;
         s.mesh.h = None;
@@ -77,7 +88,10 @@ pub fn scene(args: &RunArgs) -> Result<Scene, Error> {
         s.weibull.modulus = m0;
     }
     if let Some(v0) = args.v0 {
-        s.loading.velocity = v0;
+        match s.disk.as_mut() {
+            Some(d) => d.velocity = v0,
+            None => s.loading.velocity = v0,
+        }
     }
     if let Some(m) = &args.mesh {
         s.mesh.file = Some(m.clone());
@@ -224,6 +238,9 @@ pub fn execute(args: &RunArgs) -> Result<(), Error> {
     }
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
     check_threads(scene.threads, cores, args.oversubscribe)?;
+    if scene.disk.is_some() {
+        return execute_disk(&scene);
+    }
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(scene.threads)
         .build()
@@ -268,6 +285,63 @@ pub fn execute(args: &RunArgs) -> Result<(), Error> {
             );
         }
     }
+    println!("results in {}", scene.output.dir.display());
+    Ok(())
+}
+
+/// One-paragraph text summary of a disk run.
+pub fn disk_text(s: &Summary) -> String {
+    let Some(d) = &s.disk else {
+        return summary_text(s);
+    };
+    format!(
+        "Brazilian disk D = {} mm, t = {} mm, h = {} mm: {} tets, {} cohesive elements; platens on {} + {} rim nodes (arc +-{} deg), closing at {} mm/s; dt = {:.3e} s, {} steps, {:.1} s ({:.1} ns per tet-step, {} threads)\n\
+         P_max {:.4} N at approach {:.4e} mm: sigma_t = 2 P_max / (pi D t) = {:.2} MPa; stop: {:?}\n\
+         damaged {} / failed {} facets; diametral offset (mean |x| / R of failed facets) {:.3}, {} within R/4 of x = 0, \
+         {} under the platens (|z| > 0.8 R); {} fragments\n\
+         platens' work {:.4e} N mm, integral of P d(approach) {:.4e} N mm; max balance error {:.3} % ({:.3} % to the peak)",
+        d.diameter,
+        d.thickness,
+        d.h,
+        s.tets,
+        s.cohesive,
+        d.platen_nodes[0],
+        d.platen_nodes[1],
+        d.loading_arc_deg,
+        d.velocity,
+        s.time_step.dt,
+        s.steps,
+        s.loop_seconds,
+        s.ns_per_tet_step,
+        s.threads,
+        d.peak_load,
+        d.approach_at_peak,
+        d.tensile_strength,
+        s.stop,
+        s.damaged,
+        s.failed,
+        d.diametral_offset,
+        d.failed_near_diameter,
+        d.failed_under_platens,
+        s.fragments,
+        d.platen_work,
+        d.load_work,
+        100.0 * s.max_balance_error,
+        100.0 * s.max_balance_error_to_peak,
+    )
+}
+
+/// Runs a disk scene (`hfdem run --disk`).
+fn execute_disk(scene: &Scene) -> Result<(), Error> {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(scene.threads)
+        .build()
+        .map_err(|e| Error::InvalidValue {
+            field: "threads".into(),
+            reason: e.to_string(),
+        })?;
+    let result = pool.install(|| crate::run::run_disk(scene, &mut Quiet, true))?;
+    println!("{}", disk_text(&result.summary));
     println!("results in {}", scene.output.dir.display());
     Ok(())
 }

@@ -13,6 +13,7 @@
 //! value checks) and `toml_file.rs` (parsing and reading).
 
 mod cohesive;
+mod disk;
 mod flaws;
 mod loading;
 mod material;
@@ -30,6 +31,7 @@ use serde::{Deserialize, Serialize};
 pub use cohesive::{
     CohesiveScene, InsertedLaw, Insertion, Integration, MixedModeScene, PenaltyModel, SofteningScene,
 };
+pub use disk::DiskScene;
 pub use flaws::{FlawScene, StrengthModel};
 pub use loading::{Ends, InitialVelocity, Loading};
 pub use material::Material;
@@ -78,6 +80,11 @@ pub struct Scene {
     pub time: TimeScene,
     /// Outputs.
     pub output: OutputScene,
+    /// The Brazilian disk test (`[disk]`): present, the scene is a disk
+    /// scene (docs/theory.md#brazilian-disk); absent (the default), the
+    /// direct tension test. Left out of a tension scene's TOML.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub disk: Option<DiskScene>,
 }
 
 impl Default for Scene {
@@ -96,11 +103,29 @@ impl Default for Scene {
             loading: Loading::default(),
             time: TimeScene::default(),
             output: OutputScene::default(),
+            disk: None,
         }
     }
 }
 
 impl Scene {
+    /// The built-in default disk scene (`hfdem run --disk`): the default
+    /// scene's material, law and strengths on the default `[disk]`
+    /// (D = 4 mm, t = 2 mm, h = D / 16, v0 = 100 mm/s), stopping when
+    /// the load has fallen to half its peak (`loading.stop_fraction =
+    /// 0.5`), results in `out-disk`.
+    pub fn default_disk() -> Self {
+        let mut s = Scene {
+            disk: Some(DiskScene::default()),
+            ..Scene::default()
+        };
+        s.output.dir = "out-disk".into();
+        // The split halves stay pressed by the platens: the load falls
+        // to about half its peak once the disk has split, not to 5 %.
+        s.loading.stop_fraction = 0.5;
+        s
+    }
+
     /// The onset strain sigma_0/E with sigma_0 the Eq. (8) scale
     /// (`weibull.scale`): the strain at which a facet of the characteristic
     /// strength starts to soften under uniaxial stress, the unit of the

@@ -1,5 +1,7 @@
 //! A direct tension run (the paper's Section 3.1), from scene to results:
-//! scene -> mesh -> insertion -> strengths -> explicit loop -> outputs.
+//! scene -> mesh -> insertion -> strengths -> explicit loop -> outputs;
+//! and the Brazilian disk test between two platens (`press.rs`,
+//! [`run_disk`]).
 //!
 //! The loop (`explicit_loop.rs`) steps the model, monitors it, feeds each
 //! step to its observers and stops; the outputs are observers: the
@@ -15,6 +17,7 @@ mod fracture;
 mod loading;
 mod monitor;
 mod observer;
+mod press;
 mod progress;
 mod record;
 mod setup;
@@ -30,6 +33,7 @@ pub use self::checkpoints::{CheckpointReport, FOLDER as CHECKPOINT_FOLDER, lates
 pub use self::cracking::Cracking;
 pub use self::fracture::{Fracture, fracture};
 pub use self::loading::{DAMAGE_CHECK, Loading, SlowDown};
+pub use self::press::{DiskReport, DiskResult, DiskRow, run_disk};
 pub use self::progress::{Progress, Quiet};
 pub use self::setup::{
     FacetStrengths, TimeStep, build_extrinsic, build_model, drive, facet_strengths, scene_mesh, time_step,
@@ -267,6 +271,7 @@ fn simulate<T: Real>(
         final_dt: stepper.insertion().map(|_| stepper.dt()),
         penalty,
         checkpoints: checkpoints.as_ref().map(Checkpoints::report),
+        disk: None,
     };
     if write {
         write_outputs(&out.dir, scene, &rows, &summary, &snapshots)?;

@@ -142,7 +142,7 @@ impl<T: Real> Observer<T> for Snapshots<'_> {
 }
 
 /// Writes one VTU snapshot; returns its file name.
-fn write_snapshot<T: Real>(
+pub(super) fn write_snapshot<T: Real>(
     dir: &Path,
     index: usize,
     model: &Model<T>,

@@ -111,6 +111,10 @@ pub struct Summary {
     /// step the run last resumed from.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub checkpoints: Option<super::checkpoints::CheckpointReport>,
+    /// The Brazilian disk test's results, for a disk run only
+    /// (docs/theory.md#brazilian-disk).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub disk: Option<super::press::DiskReport>,
 }
 
 /// Geometry of the failed facets: one main crack perpendicular to z shows
@@ -240,6 +244,7 @@ pub(crate) mod fixture {
             final_dt: None,
             penalty: None,
             checkpoints: None,
+            disk: None,
         }
     }
 }

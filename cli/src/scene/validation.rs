@@ -326,6 +326,104 @@ impl Scene {
         {
             return Err(invalid("cohesive.region.axis", "must be 0, 1 or 2"));
         }
+        self.validate_disk()
+    }
+
+    /// The `[disk]` checks (docs/theory.md#brazilian-disk): its values, and
+    /// the refusal of what a disk run does not do (a box specimen's mesh,
+    /// the top-face drive's options, extrinsic insertion, the flaw model
+    /// of a box, f32, checkpoints).
+    fn validate_disk(&self) -> Result<(), Error> {
+        let Some(d) = &self.disk else { return Ok(()) };
+        let (lo, hi) = LENGTH_RANGE;
+        in_range("disk.diameter", d.diameter, lo, hi, "mm")?;
+        in_range("disk.thickness", d.thickness, lo, hi, "mm")?;
+        if let Some(h) = d.h {
+            positive("disk.h", h)?;
+        }
+        let h = d.spacing();
+        if h > d.thickness.min(d.diameter / 4.0) {
+            return Err(invalid(
+                "disk.h",
+                format!("{} mm is larger than the thickness or D / 4", show(h)),
+            ));
+        }
+        let tets = TETS_PER_CELL_VOLUME * std::f64::consts::PI * d.diameter * d.diameter * d.thickness
+            / (4.0 * h * h * h);
+        if tets * 4.0 > f64::from(u32::MAX)
+            || available_memory().is_some_and(|free| tets * BYTES_PER_TET > free)
+        {
+            return Err(invalid(
+                "disk.h",
+                format!("{} mm gives about {tets:.3e} tets, more than this machine holds", show(h)),
+            ));
+        }
+        positive("disk.velocity", d.velocity)?;
+        let m = &self.material;
+        let wave_speed = (m.youngs_modulus / m.density).sqrt();
+        if d.velocity >= 0.1 * wave_speed {
+            return Err(invalid(
+                "disk.velocity",
+                format!(
+                    "{} mm/s is not small against the bar wave speed {wave_speed:.4e} mm/s",
+                    show(d.velocity)
+                ),
+            ));
+        }
+        for (field, x) in [("disk.friction", d.friction), ("disk.tangent_ratio", d.tangent_ratio)] {
+            if !(x.is_finite() && x >= 0.0) {
+                return Err(invalid(field, format!("{} must be finite and >= 0", show(x))));
+            }
+        }
+        positive("disk.stiffness_alpha", d.stiffness_alpha)?;
+        if !(d.loading_arc_deg > 0.0 && d.loading_arc_deg <= 90.0) {
+            return Err(invalid(
+                "disk.loading_arc_deg",
+                format!("{} must lie in (0, 90] degrees", show(d.loading_arc_deg)),
+            ));
+        }
+        let refuse = |field: &str, why: &str| Err(invalid(field, format!("does not apply to a disk scene: {why}")));
+        let l = &self.loading;
+        let plain = super::Loading::default();
+        if self.mesh.file.is_some() {
+            return refuse("mesh.file", "the disk is meshed by the disk mesher (disk.h)");
+        }
+        if self.mesh.structured {
+            return refuse("mesh.structured", "the disk mesher is unstructured");
+        }
+        if self.mesh.h.is_some() {
+            return refuse("mesh.h", "the disk's spacing is disk.h");
+        }
+        if l.ends != plain.ends {
+            return refuse("loading.ends", "the platens drive the disk (disk.velocity)");
+        }
+        if l.initial != plain.initial {
+            return refuse("loading.initial", "the disk starts at rest");
+        }
+        if l.fast_velocity != 0.0 || l.slow_down_time != 0.0 {
+            return refuse("loading.fast_velocity", "the platens move at disk.velocity throughout");
+        }
+        if l.ramp_time != 0.0 {
+            return refuse("loading.ramp_time", "the platens move at disk.velocity throughout");
+        }
+        if l.velocity != plain.velocity {
+            return refuse("loading.velocity", "the platens' speed is disk.velocity");
+        }
+        if l.post_peak_strain != 0.0 {
+            return refuse("loading.post_peak_strain", "the disk stops at its post-peak drop");
+        }
+        if self.cohesive.insertion != super::Insertion::Intrinsic {
+            return refuse("cohesive.insertion", "the disk runs with intrinsic insertion");
+        }
+        if self.strength_model != super::StrengthModel::Weibull {
+            return refuse("strength_model", "the flaw model draws its flaws in a box specimen");
+        }
+        if self.precision != super::Precision::F64 {
+            return refuse("precision", "the press loop runs in f64");
+        }
+        if self.output.checkpoint_every.is_some() {
+            return refuse("output.checkpoint_every", "the disk run has no checkpoints");
+        }
         Ok(())
     }
 }

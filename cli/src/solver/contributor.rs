@@ -52,6 +52,13 @@ pub trait Contributor: core::fmt::Debug + Send + Sync {
     fn work(&self) -> f64 {
         0.0
     }
+    /// The load a driven contributor carries and how far it has moved:
+    /// a platen's normal reaction (N) and travel (mm), what a compression
+    /// test records; `None` (the default) for a contributor that drives
+    /// nothing.
+    fn load(&self) -> Option<(f64, f64)> {
+        None
+    }
     /// Adds `K z` of its linearisation at rest to `out` (the power
     /// iteration of the critical step).
     fn stiffness_apply(&self, z: &[[f64; 3]], out: &mut [[f64; 3]]);
@@ -102,6 +109,12 @@ impl Contributors {
     /// The sum of their [`Contributor::work`], in order.
     pub fn work(&self) -> f64 {
         self.0.iter().map(|c| c.work()).sum()
+    }
+
+    /// Every contributor's [`Contributor::load`], in order, for those that
+    /// have one.
+    pub fn loads(&self) -> impl Iterator<Item = (f64, f64)> + '_ {
+        self.0.iter().filter_map(|c| c.load())
     }
 
     /// See [`Contributor::stiffness_apply`].

@@ -224,6 +224,10 @@ impl Contributor for Platen {
         self.work
     }
 
+    fn load(&self) -> Option<(f64, f64)> {
+        Some((self.reaction, self.travel))
+    }
+
     fn stiffness_apply(&self, z: &[[f64; 3]], out: &mut [[f64; 3]]) {
         let n = self.spec.normal;
         for (i, node) in self.nodes.iter().enumerate() {
