@@ -30,8 +30,8 @@ mod spatial_order;
 mod validation;
 
 pub use boxmesh::{BoxMethod, BoxSpec, box_mesh};
-pub use disk::{DiskSpec, disk_mesh, on_rim};
 pub use cases::{PAPER_CASES, PaperCase, paper_case};
+pub use disk::{DiskSpec, disk_mesh, on_rim};
 pub use facets::{BoundaryFace, FaceRef, Facets};
 pub use geometry::{bounding_box, cross, dot, tet_volume, triangle_area_normal};
 pub use quality::{MeshStats, dihedral_angles, radius_ratio};

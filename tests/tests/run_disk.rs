@@ -84,7 +84,11 @@ fn small_disk_load_work_balance_and_threads_works() {
     assert!(before.len() > 20, "{} rows before the peak", before.len());
     let mut high = 0.0f64;
     for r in &before {
-        assert!(r.load >= high - 0.05 * d.peak_load, "load {} after {high}", r.load);
+        assert!(
+            r.load >= high - 0.05 * d.peak_load,
+            "load {} after {high}",
+            r.load
+        );
         high = high.max(r.load);
     }
     let half = before
@@ -104,7 +108,10 @@ fn small_disk_load_work_balance_and_threads_works() {
         .map(|w| 0.5 * (w[0].load + w[1].load) * (w[1].approach - w[0].approach))
         .sum();
     let last = rows.iter().rev().find_map(|r| r.energy).unwrap();
-    println!("rows' integral {integral:.5e}, work at the last energy row {:.5e}", last.external);
+    println!(
+        "rows' integral {integral:.5e}, work at the last energy row {:.5e}",
+        last.external
+    );
     assert!((integral - last.external).abs() <= 0.03 * last.external);
     assert!((d.load_work - d.platen_work).abs() <= 1e-9 * d.platen_work);
 
@@ -121,24 +128,43 @@ fn small_disk_load_work_balance_and_threads_works() {
     let bits = |r: &hfdem::run::DiskResult| -> Vec<u64> {
         r.rows
             .iter()
-            .flat_map(|x| [x.load.to_bits(), x.upper.to_bits(), x.lower.to_bits(), x.failed as u64])
+            .flat_map(|x| {
+                [
+                    x.load.to_bits(),
+                    x.upper.to_bits(),
+                    x.lower.to_bits(),
+                    x.failed as u64,
+                ]
+            })
             .collect()
     };
     assert_eq!(one.rows.len(), two.rows.len());
     assert!(bits(&one) == bits(&two), "1 and 2 threads differ");
-    assert_eq!(d.peak_load.to_bits(), two.summary.disk.unwrap().peak_load.to_bits());
+    assert_eq!(
+        d.peak_load.to_bits(),
+        two.summary.disk.unwrap().peak_load.to_bits()
+    );
 }
+
+/// A change of a scene.
+type Edit = fn(&mut Scene);
 
 #[test]
 fn bad_disk_fields_are_refused_by_name_works() {
-    let edits: [(&str, fn(&mut Scene)); 9] = [
+    let edits: [(&str, Edit); 9] = [
         ("disk.diameter", |s| s.disk.as_mut().unwrap().diameter = -1.0),
-        ("disk.thickness", |s| s.disk.as_mut().unwrap().thickness = f64::NAN),
+        ("disk.thickness", |s| {
+            s.disk.as_mut().unwrap().thickness = f64::NAN
+        }),
         ("disk.h", |s| s.disk.as_mut().unwrap().h = Some(0.0)),
         ("disk.velocity", |s| s.disk.as_mut().unwrap().velocity = 0.0),
         ("disk.friction", |s| s.disk.as_mut().unwrap().friction = -0.1),
-        ("disk.stiffness_alpha", |s| s.disk.as_mut().unwrap().stiffness_alpha = 0.0),
-        ("disk.loading_arc_deg", |s| s.disk.as_mut().unwrap().loading_arc_deg = 120.0),
+        ("disk.stiffness_alpha", |s| {
+            s.disk.as_mut().unwrap().stiffness_alpha = 0.0
+        }),
+        ("disk.loading_arc_deg", |s| {
+            s.disk.as_mut().unwrap().loading_arc_deg = 120.0
+        }),
         ("mesh.file", |s| s.mesh.file = Some("x.msh".into())),
         ("cohesive.insertion", |s| {
             s.cohesive.insertion = hfdem::scene::Insertion::Extrinsic
@@ -158,7 +184,9 @@ fn bad_disk_fields_are_refused_by_name_works() {
         .to_string();
     assert!(e.contains("radius"), "{e}");
     // A scene without [disk] is no disk run.
-    let e = run_disk(&Scene::default(), &mut Quiet, false).unwrap_err().to_string();
+    let e = run_disk(&Scene::default(), &mut Quiet, false)
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("disk"), "{e}");
 }
 
@@ -171,10 +199,7 @@ fn tension_summary_has_no_disk_block_works() {
     let v = serde_json::to_value(&r.summary).unwrap();
     assert!(v.get("disk").is_none(), "{v}");
     assert!(v.get("peak_stress").is_some());
-    let toml = toml_text(&s);
-    assert!(!toml.contains("[disk]"), "{toml}");
-}
-
-fn toml_text(s: &Scene) -> String {
-    serde_json::to_string(s).unwrap()
+    // Nor does the tension scene as written.
+    let scene = serde_json::to_value(&s).unwrap();
+    assert!(scene.get("disk").is_none(), "{scene}");
 }

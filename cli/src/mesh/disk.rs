@@ -222,7 +222,9 @@ pub fn disk_mesh(spec: &DiskSpec) -> Result<TetMesh, Error> {
     if !(got <= want * (1.0 + 1e-9) && got >= want * (1.0 - VOLUME_TOLERANCE)) {
         return Err(Error::Mesh {
             element: "disk mesh".into(),
-            reason: format!("volume {got} mm^3 is not within {VOLUME_TOLERANCE} below the cylinder's {want} mm^3"),
+            reason: format!(
+                "volume {got} mm^3 is not within {VOLUME_TOLERANCE} below the cylinder's {want} mm^3"
+            ),
         });
     }
     mesh.sort_spatially();

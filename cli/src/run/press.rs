@@ -171,10 +171,7 @@ fn platens(
             .collect();
         // The plane n . x = c with n = (0, 0, -sign): touching the
         // outermost node.
-        let offset = x0
-            .iter()
-            .map(|x| -sign * x[2])
-            .fold(f64::INFINITY, f64::min);
+        let offset = x0.iter().map(|x| -sign * x[2]).fold(f64::INFINITY, f64::min);
         let platen_spec = PlatenSpec {
             normal: [0.0, 0.0, -sign],
             offset,
@@ -290,7 +287,11 @@ pub fn run_disk(scene: &Scene, progress: &mut dyn Progress, write: bool) -> Resu
             e.kinetic = model.kinetic(dt);
             let (total, supplied) = (e.total(), e.supplied(0.0));
             scale = scale.max(supplied.abs()).max(total);
-            let balance = if scale > 0.0 { (supplied - total) / scale } else { 0.0 };
+            let balance = if scale > 0.0 {
+                (supplied - total) / scale
+            } else {
+                0.0
+            };
             max_residual = max_residual.max((supplied - total).abs());
             energy_row = Some(EnergyRow {
                 external: e.driven,

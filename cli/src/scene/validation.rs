@@ -355,7 +355,10 @@ impl Scene {
         {
             return Err(invalid(
                 "disk.h",
-                format!("{} mm gives about {tets:.3e} tets, more than this machine holds", show(h)),
+                format!(
+                    "{} mm gives about {tets:.3e} tets, more than this machine holds",
+                    show(h)
+                ),
             ));
         }
         positive("disk.velocity", d.velocity)?;
@@ -370,7 +373,10 @@ impl Scene {
                 ),
             ));
         }
-        for (field, x) in [("disk.friction", d.friction), ("disk.tangent_ratio", d.tangent_ratio)] {
+        for (field, x) in [
+            ("disk.friction", d.friction),
+            ("disk.tangent_ratio", d.tangent_ratio),
+        ] {
             if !(x.is_finite() && x >= 0.0) {
                 return Err(invalid(field, format!("{} must be finite and >= 0", show(x))));
             }
@@ -382,7 +388,8 @@ impl Scene {
                 format!("{} must lie in (0, 90] degrees", show(d.loading_arc_deg)),
             ));
         }
-        let refuse = |field: &str, why: &str| Err(invalid(field, format!("does not apply to a disk scene: {why}")));
+        let refuse =
+            |field: &str, why: &str| Err(invalid(field, format!("does not apply to a disk scene: {why}")));
         let l = &self.loading;
         let plain = super::Loading::default();
         if self.mesh.file.is_some() {
@@ -401,10 +408,16 @@ impl Scene {
             return refuse("loading.initial", "the disk starts at rest");
         }
         if l.fast_velocity != 0.0 || l.slow_down_time != 0.0 {
-            return refuse("loading.fast_velocity", "the platens move at disk.velocity throughout");
+            return refuse(
+                "loading.fast_velocity",
+                "the platens move at disk.velocity throughout",
+            );
         }
         if l.ramp_time != 0.0 {
-            return refuse("loading.ramp_time", "the platens move at disk.velocity throughout");
+            return refuse(
+                "loading.ramp_time",
+                "the platens move at disk.velocity throughout",
+            );
         }
         if l.velocity != plain.velocity {
             return refuse("loading.velocity", "the platens' speed is disk.velocity");
@@ -416,7 +429,10 @@ impl Scene {
             return refuse("cohesive.insertion", "the disk runs with intrinsic insertion");
         }
         if self.strength_model != super::StrengthModel::Weibull {
-            return refuse("strength_model", "the flaw model draws its flaws in a box specimen");
+            return refuse(
+                "strength_model",
+                "the flaw model draws its flaws in a box specimen",
+            );
         }
         if self.precision != super::Precision::F64 {
             return refuse("precision", "the press loop runs in f64");
