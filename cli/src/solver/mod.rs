@@ -13,7 +13,8 @@
 //!   the undamaged penalty in [`cohesive::penalty`] and the facet rules
 //!   in [`cohesive::rule`]) and [`faces`] (the fused owner-computes
 //!   assembly of a fully split mesh, tets and facets four at a time);
-//!   any other force joins as a [`contributor::Contributor`].
+//!   any other force joins as a [`contributor::Contributor`]: the rigid
+//!   [`platen`] and the fragment-fragment [`contact`].
 //! - Top, the model: [`model`] (what it holds, and its conversion to
 //!   f32), [`build`] (its construction from a cohesive mesh, in named
 //!   steps), [`assembly`] (which contributor computes which forces, and
@@ -50,6 +51,7 @@ pub mod central_difference;
 pub mod checkpoint;
 pub mod cohesive;
 pub mod constraints;
+pub mod contact;
 pub mod contributor;
 pub mod extrinsic;
 pub mod faces;
