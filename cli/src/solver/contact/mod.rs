@@ -9,7 +9,9 @@
 //! - [`grid`]: the broad phase, the candidate (node, face) pairs of a
 //!   uniform grid, kept until some node has moved more than half the
 //!   skin;
-//! - [`narrow`]: the node-to-face penalty of one pair (frictionless).
+//! - [`narrow`]: the node-to-face penalty of one pair (frictionless): a
+//!   node inside a tet of another piece, less deep than the cap, is pushed
+//!   out through the tet's nearest face if that face is a surface.
 //!
 //! The contact of a failed cohesive element's own two faces is not here:
 //! the cohesive law's compression penalty carries it
@@ -18,12 +20,19 @@
 //! no cohesive element pairs: fragments that separate and hit each other
 //! elsewhere, or slide past their partner faces.
 //!
+//! The faces of intact cohesive elements inside a fragment are surfaces
+//! too (the contact does not read the cohesive states): the penalty
+//! vanishes on them as on the fragment's boundary, so it resists a
+//! penetration well below the mesh size only (the cap, and a penalty that
+//! keeps the penetration there; docs/theory.md#fragment-contact).
+//!
 //! Energy: each touching pair stores `k g^2 / 2`, reported as
-//! [`crate::solver::Energy::other`]. The force `k g n` on the node and
-//! `-w_i k g n` on the face's nodes is the gradient of that energy with
-//! the face's normal held fixed: it conserves momentum and angular
-//! momentum exactly, energy up to the work of the normal's rotation
-//! (relative order `|g| / h`) and of the switches at a face's edges.
+//! [`crate::solver::Energy::other`]; it is continuous where a node enters
+//! a tet and where the nearest face changes, not at the cap. The force
+//! `k g n` on the node and `-w_i k g n` on the face's nodes is the
+//! gradient of that energy with the face's normal held fixed: it conserves
+//! momentum and angular momentum exactly, energy up to the work of the
+//! normal's rotation (relative order `|g| / h`).
 //!
 //! Stable step: every surface node's rows of the stiffness gain `2 k`
 //! ([`Contributor::stiffness_rows`], [`Contributor::stiffness_apply`]):
@@ -77,7 +86,7 @@ pub enum ContactError {
 pub struct Contact {
     params: ContactParams,
     surfaces: Surfaces,
-    /// Reference positions of the surface nodes (mm).
+    /// Reference positions of the model's nodes (mm).
     x0: Vec<[f64; 3]>,
     /// Current positions of the surface nodes (mm), scratch.
     x: Vec<[f64; 3]>,
@@ -112,13 +121,12 @@ impl Contact {
             }
         }
         let surfaces = Surfaces::new(x0, tets)?;
-        let x0: Vec<[f64; 3]> = surfaces.nodes.iter().map(|v| x0[*v as usize]).collect();
-        let n = x0.len();
+        let n = surfaces.nodes.len();
         Ok(Contact {
             params,
+            x: surfaces.nodes.iter().map(|v| x0[*v as usize]).collect(),
             surfaces,
-            x: x0.clone(),
-            x0,
+            x0: x0.to_vec(),
             built_u: vec![[0.0; 3]; n],
             pairs: None,
             refused: 0,
@@ -169,7 +177,7 @@ impl Contact {
             let b = self.built_u[i];
             let d = [ui[0] - b[0], ui[1] - b[1], ui[2] - b[2]];
             stale |= !(d[0] * d[0] + d[1] * d[1] + d[2] * d[2] <= half * half);
-            let x0 = self.x0[i];
+            let x0 = self.x0[*node as usize];
             self.x[i] = [x0[0] + ui[0], x0[1] + ui[1], x0[2] + ui[2]];
         }
         stale
@@ -205,8 +213,15 @@ impl Contributor for Contact {
         let mut active = 0;
         let mut deepest = 0.0f64;
         for &[i, f] in self.pairs.as_deref().unwrap_or(&[]) {
-            let face = s.faces[f as usize];
-            let Some(t) = narrow::touch(self.x[i as usize], face.map(|v| self.x[v as usize]), depth) else {
+            let (f, face) = (f as usize, s.faces[f as usize]);
+            let side = s.side[f] as usize;
+            let apex = || {
+                let v = s.corners[f][side] as usize;
+                let (x, d) = (self.x0[v], u.get(v).copied().unwrap_or([0.0; 3]));
+                [x[0] + d[0], x[1] + d[1], x[2] + d[2]]
+            };
+            let at = face.map(|v| self.x[v as usize]);
+            let Some(t) = narrow::touch(self.x[i as usize], at, side, apex, depth) else {
                 continue;
             };
             let (on_node, on_face) = t.forces(k);

@@ -1,18 +1,31 @@
 //! The narrow phase: the penalty contact of one node with one triangular
-//! face (node-to-face, frictionless).
+//! face of a tet (node-to-face, frictionless).
 //!
-//! The face `a b c` has the right-hand unit normal `n = (b - a) x (c - a)
-//! / |...|`, pointing out of its tet. A node at `p` has the signed gap
-//! `g = n . (p - a)` and its projection on the face's plane the
-//! barycentric weights `w = (w_a, w_b, w_c)`, `w_a + w_b + w_c = 1`. It
-//! touches the face when it is behind it (`g < 0`), less deep than the
-//! cap (`g > -depth`, so that a node is never pushed through the far side
-//! of a thin piece) and its projection is on the face (every `w_i >= 0`).
-//! The penalty `k` then pushes it out along `n` with the force `-k g`,
-//! and the face back with that force spread by `w`
-//! ([`Touch::forces`]); the energy stored is `k g^2 / 2`.
+//! Face `k` of a tet (the face opposite its local node `k`, nodes
+//! [`FACE_NODES`]`[k] = a b c`) has the right-hand unit normal `n = (b - a)
+//! x (c - a) / |...|`, pointing out of the tet. A node at `p` has the
+//! signed gap `g = n . (p - a)`. It touches the face when
+//! - it is inside the tet: behind all four face planes (`g_j < 0`);
+//! - this face is the nearest of the four (`g_k >= g_j`, the lowest `k`
+//!   on a tie), so each node inside a tet touches one face of it, and the
+//!   node is pushed out the nearest way;
+//! - it is less deep than the cap (`g > -depth`).
+//!
+//! The nearest face's plane of a point inside a convex cell is met inside
+//! the face (the way to any other point of that plane crosses another
+//! face first), so the barycentric weights `w = (w_a, w_b, w_c)` of the
+//! node's projection on the face are those of a point of the face (`w_i
+//! >= 0` up to rounding, `w_a + w_b + w_c = 1` exactly). The penalty `k`
+//! then pushes the node out along `n` with the force `-k g`, and the face
+//! back with that force spread by `w` ([`Touch::forces`]); the energy
+//! stored is `k g^2 / 2`, continuous where the nearest face changes
+//! inside the tet (both gaps are equal there) and where the node enters
+//! it (`g = 0`).
+//!
+//! A node outside every tet of a piece feels nothing from it, however
+//! near its faces' planes: a node beside a sharp edge is not pulled in.
 
-use crate::mesh::{cross, dot};
+use crate::mesh::{FACE_NODES, cross, dot};
 
 fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
@@ -25,7 +38,8 @@ pub struct Touch {
     pub gap: f64,
     /// The face's unit normal, out of its tet.
     pub normal: [f64; 3],
-    /// The barycentric weights of the node's projection on the face.
+    /// The barycentric weights of the node's projection on the face, in
+    /// the order of [`FACE_NODES`]`[k]`.
     pub weights: [f64; 3],
 }
 
@@ -48,54 +62,97 @@ impl Touch {
     }
 }
 
-/// Whether the node at `p` touches the face `[a, b, c]` (right-hand
-/// normal out of its tet) no deeper than `depth` (see the module docs),
-/// and if so its gap, the normal and the weights. A degenerate face
-/// (zero area) or non-finite positions touch nothing.
-pub fn touch(p: [f64; 3], face: [[f64; 3]; 3], depth: f64) -> Option<Touch> {
-    let [a, b, c] = face;
-    let m = cross(sub(b, a), sub(c, a));
+/// The unit right-hand normal of the triangle and its first corner, or
+/// `None` for a degenerate (or non-finite) one.
+fn plane(t: [[f64; 3]; 3]) -> Option<[f64; 3]> {
+    let m = cross(sub(t[1], t[0]), sub(t[2], t[0]));
     let m2 = dot(m, m);
     if !(m2 > 0.0 && m2.is_finite()) {
         return None;
     }
     let len = m2.sqrt();
-    let normal = m.map(|x| x / len);
-    let gap = dot(normal, sub(p, a));
+    Some(m.map(|x| x / len))
+}
+
+/// Whether the node at `p` touches face `k` of a tet (see the module
+/// docs), the face's corners at `face` (in the order of
+/// [`FACE_NODES`]`[k]`) and the tet's fourth corner, opposite it, at
+/// `apex()` (asked for only if the node is behind the face, within the
+/// cap); if so its gap, the normal and the weights. A degenerate face or
+/// non-finite positions touch nothing.
+pub fn touch(
+    p: [f64; 3],
+    face: [[f64; 3]; 3],
+    k: usize,
+    apex: impl FnOnce() -> [f64; 3],
+    depth: f64,
+) -> Option<Touch> {
+    let normal = plane(face)?;
+    let gap = dot(normal, sub(p, face[0]));
     if !(gap < 0.0 && gap > -depth) {
         return None;
+    }
+    let mut tet = [apex(); 4];
+    for (i, x) in FACE_NODES[k].iter().zip(face) {
+        tet[*i] = x;
+    }
+    for (j, other) in FACE_NODES.iter().enumerate() {
+        if j == k {
+            continue;
+        }
+        let t = other.map(|i| tet[i]);
+        let gj = dot(plane(t)?, sub(p, t[0]));
+        // Outside the tet, a nearer face, or an equally near one first.
+        if !(gj <= gap) || (gj == gap && j < k) {
+            return None;
+        }
     }
     // Signed areas of the sub-triangles at the projection, over the
     // face's: the components of (b - p) x (c - p) along n do not change
     // when p moves along n.
+    let [a, b, c] = face;
+    let m = cross(sub(b, a), sub(c, a));
+    let m2 = dot(m, m);
     let wa = dot(m, cross(sub(b, p), sub(c, p))) / m2;
     let wb = dot(m, cross(sub(c, p), sub(a, p))) / m2;
-    let wc = 1.0 - wa - wb;
-    if wa >= 0.0 && wb >= 0.0 && wc >= 0.0 {
-        Some(Touch {
-            gap,
-            normal,
-            weights: [wa, wb, wc],
-        })
-    } else {
-        None
-    }
+    Some(Touch {
+        gap,
+        normal,
+        weights: [wa, wb, 1.0 - wa - wb],
+    })
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    /// The unit right triangle in z = 0, normal +z.
-    const FACE: [[f64; 3]; 3] = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]];
+    /// The unit tet under z = 0 whose face 0 (nodes 1, 2, 3) is the unit
+    /// right triangle in z = 0, normal +z.
+    const TET: [[f64; 3]; 4] = [[0.2, 0.2, -1.0], [0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]];
+
+    /// [`touch`] of face `k` of a tet given by its corners.
+    fn touch_tet(p: [f64; 3], tet: [[f64; 3]; 4], k: usize, depth: f64) -> Option<Touch> {
+        touch(p, FACE_NODES[k].map(|i| tet[i]), k, || tet[k], depth)
+    }
 
     #[test]
-    fn a_node_behind_the_face_is_pushed_out_works() {
-        let t = touch([0.25, 0.25, -1e-3], FACE, 0.1).unwrap();
+    fn the_tet_is_positive_and_face_0_faces_up_works() {
+        assert!(crate::mesh::tet_volume(TET) > 0.0);
+        assert_eq!(plane(FACE_NODES[0].map(|i| TET[i])), Some([0.0, 0.0, 1.0]));
+    }
+
+    #[test]
+    fn a_node_just_inside_is_pushed_out_of_the_nearest_face_works() {
+        let p = [0.25, 0.25, -1e-3];
+        let t = touch_tet(p, TET, 0, 0.1).unwrap();
         assert!((t.gap + 1e-3).abs() <= 1e-18, "{t:?}");
         assert_eq!(t.normal, [0.0, 0.0, 1.0]);
         let w = t.weights;
         assert!((w[0] - 0.5).abs() <= 1e-15 && (w[1] - 0.25).abs() <= 1e-15 && (w[2] - 0.25).abs() <= 1e-15);
+        // The other faces are farther: they do not touch it.
+        for k in 1..4 {
+            assert_eq!(touch_tet(p, TET, k, 0.1), None, "face {k}");
+        }
         let k = 1e3;
         let (f, face) = t.forces(k);
         // Internal force k g n: the node accelerates along +n.
@@ -103,7 +160,7 @@ mod tests {
         let sum: Vec<f64> = (0..3).map(|d| f[d] + face.iter().map(|x| x[d]).sum::<f64>()).collect();
         assert!(sum.iter().all(|s| s.abs() <= 1e-15 * k * 1e-3), "{sum:?}");
         // Zero moment about the origin.
-        let pts = [[0.25, 0.25, -1e-3], FACE[0], FACE[1], FACE[2]];
+        let pts = [p, TET[1], TET[2], TET[3]];
         let forces = [f, face[0], face[1], face[2]];
         let moment = (0..4).fold([0.0; 3], |m, i| {
             let c = cross(pts[i], forces[i]);
@@ -114,41 +171,32 @@ mod tests {
     }
 
     #[test]
-    fn a_node_in_front_outside_or_too_deep_touches_nothing_works() {
-        // In front of the face.
-        assert_eq!(touch([0.25, 0.25, 1e-3], FACE, 0.1), None);
-        // Exactly on it.
-        assert_eq!(touch([0.25, 0.25, 0.0], FACE, 0.1), None);
-        // Behind the plane but beside the triangle.
-        assert_eq!(touch([0.8, 0.8, -1e-3], FACE, 0.1), None);
-        assert_eq!(touch([-0.1, 0.5, -1e-3], FACE, 0.1), None);
+    fn a_node_outside_the_tet_or_too_deep_touches_nothing_works() {
+        // In front of the face, exactly on it.
+        assert_eq!(touch_tet([0.25, 0.25, 1e-3], TET, 0, 0.1), None);
+        assert_eq!(touch_tet([0.25, 0.25, 0.0], TET, 0, 0.1), None);
+        // Behind the face's plane but beside the tet.
+        assert_eq!(touch_tet([0.8, 0.8, -1e-3], TET, 0, 0.1), None);
+        assert_eq!(touch_tet([-0.1, 0.5, -1e-3], TET, 0, 0.1), None);
         // Deeper than the cap.
-        assert_eq!(touch([0.25, 0.25, -0.2], FACE, 0.1), None);
-        // A flat face, a non-finite node.
-        let flat = [[0.0; 3], [1.0, 0.0, 0.0], [2.0, 0.0, 0.0]];
-        assert_eq!(touch([0.5, 0.0, -1e-3], flat, 0.1), None);
-        assert_eq!(touch([f64::NAN, 0.25, -1e-3], FACE, 0.1), None);
+        assert_eq!(touch_tet([0.25, 0.25, -0.2], TET, 0, 0.1), None);
+        // Non-finite, and a flat tet.
+        assert_eq!(touch_tet([f64::NAN, 0.25, -1e-3], TET, 0, 0.1), None);
+        let mut flat = TET;
+        flat[0] = [0.3, 0.3, 0.0];
+        assert_eq!(touch_tet([0.25, 0.25, -1e-3], flat, 0, 0.1), None);
     }
 
     #[test]
-    fn the_weights_follow_the_projection_works() {
-        // Behind a tilted face the weights are those of the projection.
-        let face = [[0.0, 0.0, 0.0], [1.0, 0.0, 1.0], [0.0, 1.0, 0.0]];
-        let q = [0.3, 0.2, 0.3];
-        let t0 = touch(q.map(|x| x), face, 1.0);
-        // q is on the plane: no contact; moved back along the normal, the
-        // same weights.
-        assert_eq!(t0, None);
-        let m = cross(sub(face[1], face[0]), sub(face[2], face[0]));
-        let l = dot(m, m).sqrt();
-        let p = [0, 1, 2].map(|d| q[d] - 0.01 * m[d] / l);
-        let t = touch(p, face, 1.0).unwrap();
-        assert!((t.gap + 0.01).abs() <= 1e-15);
-        let back: Vec<f64> = (0..3)
-            .map(|d| (0..3).map(|i| t.weights[i] * face[i][d]).sum::<f64>())
-            .collect();
-        for d in 0..3 {
-            assert!((back[d] - q[d]).abs() <= 1e-15, "{back:?}");
-        }
+    fn near_an_edge_the_nearer_face_takes_the_node_works() {
+        // Just inside, near the edge (1, 2) (y = 0, z = 0) shared by faces
+        // 0 (z = 0) and 3 (nodes 0, 2, 1; the plane y = -0.2 z): 3e-4 / |(1,
+        // 0.2)| from face 3's plane, 1e-3 from face 0's.
+        let p = [0.5, 5e-4, -1e-3];
+        assert_eq!(touch_tet(p, TET, 0, 0.1), None);
+        let t = touch_tet(p, TET, 3, 0.1).unwrap();
+        assert!((t.gap + 3e-4 / 1.04f64.sqrt()).abs() <= 1e-15, "{t:?}");
+        assert!(t.weights.iter().all(|w| *w >= 0.0), "{t:?}");
+        assert!((t.weights.iter().sum::<f64>() - 1.0).abs() <= 1e-15);
     }
 }

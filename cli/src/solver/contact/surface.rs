@@ -36,6 +36,10 @@ pub struct Surfaces {
     pub faces: Vec<[u32; 3]>,
     /// Each face's tet.
     pub tet: Vec<u32>,
+    /// Each face's tet's corners (model node ids), in the tet's order.
+    pub corners: Vec<[u32; 4]>,
+    /// Each face's local index in its tet (the face opposite corner `k`).
+    pub side: Vec<u8>,
     /// Each surface node's reference-position class: equal for nodes at
     /// the same reference position (split copies of one mesh node).
     pub class: Vec<u32>,
@@ -117,6 +121,8 @@ impl Surfaces {
             class_of[*v as usize] = class;
         }
         let tet: Vec<u32> = faces.iter().map(|f| f / 4).collect();
+        let corners = tet.iter().map(|t| tets[*t as usize]).collect();
+        let side = faces.iter().map(|f| (f % 4) as u8).collect();
         let around = tet.iter().map(|t| tets[*t as usize].map(|v| class_of[v as usize])).collect();
         let faces = faces
             .iter()
@@ -130,6 +136,8 @@ impl Surfaces {
             nodes,
             faces,
             tet,
+            corners,
+            side,
             class,
             around,
         })
