@@ -18,10 +18,11 @@
 //! its own tet's faces, nor the faces of any tet around its mesh node
 //! (which it is tied to through cohesive elements, intact or not: the two
 //! faces of a cohesive element are held apart by the cohesive law's
-//! compression penalty already). Any other node of an intact model lies a
-//! fraction of a mesh size from the face, far outside a depth cap below
-//! that (see docs/theory.md#fragment-contact), so intact neighbours never
-//! repel each other. The rule is fixed at construction and depends only on
+//! compression penalty already). Any other node of an intact model is
+//! outside the face's tet (tets do not overlap while the mesh is not
+//! inverted), and a node touches a face only from inside its tet
+//! ([`super::narrow`]), so intact neighbours never repel each other. The
+//! rule is fixed at construction and depends only on
 //! the reference mesh, not on the cohesive states.
 
 use crate::mesh::FACE_NODES;
