@@ -18,7 +18,7 @@
 //! Contact: penalty k = 200 N/mm per pair (with the 357 pairs that touch
 //! at once, a contact spring that lasts about five times a wave's
 //! crossing of a block, so that little of the impact is left ringing),
-//! depth cap 0.01 mm (a fifth of the smallest tet altitude), skin
+//! depth cap 0.005 mm (a sixth of the smallest tet altitude, 0.029 mm), skin
 //! 0.005 mm.
 //!
 //! Expected:
@@ -53,7 +53,7 @@ const V: f64 = 500.0;
 const PARAMS: ContactParams = ContactParams {
     penalty: 200.0,
     skin: 0.005,
-    depth: 0.01,
+    depth: 0.005,
 };
 
 /// The two cubes, a small gap apart along x, fully split, every node free.
@@ -220,6 +220,15 @@ fn two_fragments_thrown_at_each_other_rebound_works() {
         .collect();
     let r = &runs[0];
     let tets = model.tets.len();
+    let altitude = model.geo.iter().map(|g| g.min_altitude()).fold(f64::INFINITY, f64::min);
+    let crossing = L / Scene::default().elastic().wave_speed();
+    println!(
+        "collision: smallest tet altitude {altitude:.3e} mm (cap {:.1e}); contact {:.3e} s, {:.1} wave crossings of a block",
+        PARAMS.depth,
+        r.touching as f64 * dt,
+        r.touching as f64 * dt / crossing
+    );
+    assert!(PARAMS.depth <= 0.25 * altitude, "the cap is not well below the tets");
     let mass: f64 = model.total_mass();
     println!(
         "collision: {tets} tets, {} parts, dt {dt:.3e} s; {} steps in contact, at most {} pairs, {} builds; \
@@ -324,4 +333,60 @@ fn bad_parameters_are_refused_by_name_works() {
         assert!(matches!(err, ContactError::Parameter(f, _) if f == field), "{err}");
         assert!(err.to_string().contains(field), "{err}");
     }
+}
+
+/// The steps timed by the cost measurement (callgrind's
+/// `--toggle-collect` names it).
+#[inline(never)]
+fn steps_for_cost(model: &mut Model, dt: f64, steps: usize, fused: bool) {
+    for _ in 0..steps {
+        if fused {
+            model.forces_then_advance(dt, 0.0);
+        } else {
+            model.compute_forces(false);
+            model.advance(dt, 0.0);
+        }
+    }
+}
+
+/// Cost of the contact (run by hand, see BENCHMARKS.md#contact):
+/// `HFDEM_CONTACT_COST` = `model:mode`, model `intact` (Case 1, 681 tets,
+/// every node free, a random-free uniform drift so nothing touches) or
+/// `collision` (the two blocks, stepped from 150 steps before the impact
+/// through it), mode `fused` (no contact, the default fused step),
+/// `plain` (no contact, forces then update) or `contact`.
+#[test]
+#[ignore = "a measurement: run under callgrind by hand"]
+fn contact_cost() {
+    let what = std::env::var("HFDEM_CONTACT_COST").unwrap_or_else(|_| "intact:contact".into());
+    let (name, mode) = what.split_once(':').expect("model:mode");
+    let scene = Scene::default();
+    let (mut model, steps) = match name {
+        "intact" => {
+            let cmesh = insert(&scene_mesh(&scene).unwrap(), &scene.cohesive.region).unwrap();
+            let mut m = build_model(&scene, &cmesh).unwrap().model;
+            m.update_bc(|flags| flags.fill(0));
+            for v in &mut m.v {
+                *v = [V, 0.0, 0.0];
+            }
+            (m, 300)
+        }
+        "collision" => {
+            let mut m = two_blocks();
+            for i in 0..m.x0.len() {
+                m.v[i] = if first(&m, i) { [V, 0.0, 0.0] } else { [-V, 0.0, 0.0] };
+            }
+            (m, 450)
+        }
+        _ => panic!("model {name}"),
+    };
+    let dt = time_step(&scene, &model).dt;
+    if mode == "contact" {
+        model.contributors.push(Box::new(contact(&model)));
+    }
+    model.compute_forces(false);
+    let t = std::time::Instant::now();
+    steps_for_cost(&mut model, dt, steps, mode == "fused");
+    let ns = t.elapsed().as_secs_f64() * 1e9 / (steps * model.tets.len()) as f64;
+    println!("{name}:{mode}: {} tets, {steps} steps, {ns:.1} ns per tet-step", model.tets.len());
 }
