@@ -388,5 +388,13 @@ fn contact_cost() {
     let t = std::time::Instant::now();
     steps_for_cost(&mut model, dt, steps, mode == "fused");
     let ns = t.elapsed().as_secs_f64() * 1e9 / (steps * model.tets.len()) as f64;
-    println!("{name}:{mode}: {} tets, {steps} steps, {ns:.1} ns per tet-step", model.tets.len());
+    let mut probe = Probe::new(&model);
+    probe.look(&model);
+    println!(
+        "{name}:{mode}: {} tets, {steps} steps, {ns:.1} ns per tet-step; {} surface nodes, {} faces, {} candidate pairs",
+        model.tets.len(),
+        probe.contact.surfaces().nodes.len(),
+        probe.contact.surfaces().faces.len(),
+        probe.contact.candidates()
+    );
 }

@@ -90,6 +90,9 @@ pub struct Contact {
     x0: Vec<[f64; 3]>,
     /// Current positions of the surface nodes (mm), scratch.
     x: Vec<[f64; 3]>,
+    /// Current unit normals of the surface faces, scratch
+    /// ([`narrow::normal`]).
+    normals: Vec<[f64; 3]>,
     /// Displacements of the surface nodes at the last build (mm).
     built_u: Vec<[f64; 3]>,
     /// Candidate pairs `[node, face]` (local indices), by (node, face);
@@ -125,6 +128,7 @@ impl Contact {
         Ok(Contact {
             params,
             x: surfaces.nodes.iter().map(|v| x0[*v as usize]).collect(),
+            normals: vec![[0.0; 3]; surfaces.faces.len()],
             surfaces,
             x0: x0.to_vec(),
             built_u: vec![[0.0; 3]; n],
@@ -209,6 +213,9 @@ impl Contributor for Contact {
         }
         let (k, depth) = (self.params.penalty, self.params.depth);
         let s = &self.surfaces;
+        for (n, face) in self.normals.iter_mut().zip(&s.faces) {
+            *n = narrow::normal(face.map(|v| self.x[v as usize]));
+        }
         let mut stored = 0.0;
         let mut active = 0;
         let mut deepest = 0.0f64;
@@ -221,7 +228,8 @@ impl Contributor for Contact {
                 [x[0] + d[0], x[1] + d[1], x[2] + d[2]]
             };
             let at = face.map(|v| self.x[v as usize]);
-            let Some(t) = narrow::touch(self.x[i as usize], at, side, apex, depth) else {
+            let normal = self.normals[f];
+            let Some(t) = narrow::touch(self.x[i as usize], at, normal, side, apex, depth) else {
                 continue;
             };
             let (on_node, on_face) = t.forces(k);

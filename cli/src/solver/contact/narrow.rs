@@ -62,8 +62,8 @@ impl Touch {
     }
 }
 
-/// The unit right-hand normal of the triangle and its first corner, or
-/// `None` for a degenerate (or non-finite) one.
+/// The unit right-hand normal of the triangle `t`, or `None` for a
+/// degenerate (or non-finite) one.
 fn plane(t: [[f64; 3]; 3]) -> Option<[f64; 3]> {
     let m = cross(sub(t[1], t[0]), sub(t[2], t[0]));
     let m2 = dot(m, m);
@@ -74,20 +74,28 @@ fn plane(t: [[f64; 3]; 3]) -> Option<[f64; 3]> {
     Some(m.map(|x| x / len))
 }
 
+/// The unit right-hand normal of the face at `face` (mm), NaN for a
+/// degenerate (or non-finite) one, so that it touches nothing: taken once
+/// per face and step, before the pairs.
+pub fn normal(face: [[f64; 3]; 3]) -> [f64; 3] {
+    plane(face).unwrap_or([f64::NAN; 3])
+}
+
 /// Whether the node at `p` touches face `k` of a tet (see the module
 /// docs), the face's corners at `face` (in the order of
-/// [`FACE_NODES`]`[k]`) and the tet's fourth corner, opposite it, at
-/// `apex()` (asked for only if the node is behind the face, within the
-/// cap); if so its gap, the normal and the weights. A degenerate face or
-/// non-finite positions touch nothing.
+/// [`FACE_NODES`]`[k]`), its unit normal `normal` ([`normal`]) and the
+/// tet's fourth corner, opposite it, at `apex()` (asked for only if the
+/// node is behind the face, within the cap); if so its gap, the normal
+/// and the weights. A degenerate face or non-finite positions touch
+/// nothing.
 pub fn touch(
     p: [f64; 3],
     face: [[f64; 3]; 3],
+    normal: [f64; 3],
     k: usize,
     apex: impl FnOnce() -> [f64; 3],
     depth: f64,
 ) -> Option<Touch> {
-    let normal = plane(face)?;
     let gap = dot(normal, sub(p, face[0]));
     if !(gap < 0.0 && gap > -depth) {
         return None;
@@ -132,7 +140,8 @@ mod tests {
 
     /// [`touch`] of face `k` of a tet given by its corners.
     fn touch_tet(p: [f64; 3], tet: [[f64; 3]; 4], k: usize, depth: f64) -> Option<Touch> {
-        touch(p, FACE_NODES[k].map(|i| tet[i]), k, || tet[k], depth)
+        let face = FACE_NODES[k].map(|i| tet[i]);
+        touch(p, face, normal(face), k, || tet[k], depth)
     }
 
     #[test]
