@@ -91,8 +91,10 @@ pub struct Contact {
     /// Current positions of the surface nodes (mm), scratch.
     x: Vec<[f64; 3]>,
     /// Current unit normals of the surface faces, scratch
-    /// ([`narrow::normal`]).
+    /// ([`narrow::normal`]; only those of [`Contact::used`] are taken).
     normals: Vec<[f64; 3]>,
+    /// The faces in some candidate pair, ascending.
+    used: Vec<u32>,
     /// Displacements of the surface nodes at the last build (mm).
     built_u: Vec<[f64; 3]>,
     /// Candidate pairs `[node, face]` (local indices), by (node, face);
@@ -129,6 +131,7 @@ impl Contact {
             params,
             x: surfaces.nodes.iter().map(|v| x0[*v as usize]).collect(),
             normals: vec![[0.0; 3]; surfaces.faces.len()],
+            used: Vec::new(),
             surfaces,
             x0: x0.to_vec(),
             built_u: vec![[0.0; 3]; n],
@@ -196,6 +199,10 @@ impl Contact {
         for (i, node) in s.nodes.iter().enumerate() {
             self.built_u[i] = u.get(*node as usize).copied().unwrap_or([0.0; 3]);
         }
+        let mut used: Vec<u32> = pairs.iter().map(|p| p[1]).collect();
+        used.sort_unstable();
+        used.dedup();
+        self.used = used;
         self.pairs = Some(pairs);
         self.refused = refused;
         self.builds += 1;
@@ -213,8 +220,9 @@ impl Contributor for Contact {
         }
         let (k, depth) = (self.params.penalty, self.params.depth);
         let s = &self.surfaces;
-        for (n, face) in self.normals.iter_mut().zip(&s.faces) {
-            *n = narrow::normal(face.map(|v| self.x[v as usize]));
+        for f in &self.used {
+            let face = s.faces[*f as usize];
+            self.normals[*f as usize] = narrow::normal(face.map(|v| self.x[v as usize]));
         }
         let mut stored = 0.0;
         let mut active = 0;
