@@ -148,7 +148,8 @@ impl Probe {
 
     /// The contact's energy at the model's displacements.
     fn look(&mut self, model: &Model) -> f64 {
-        self.contact.add_forces(&model.u, &mut ForceArray(&mut self.scratch), true)
+        self.contact
+            .add_forces(&model.u, &mut ForceArray(&mut self.scratch), true)
     }
 }
 
@@ -204,9 +205,17 @@ fn two_fragments_thrown_at_each_other_rebound_works() {
     model.contributors.push(Box::new(contact(&model)));
     let dt = time_step(&Scene::default(), &model).dt;
     for i in 0..model.x0.len() {
-        model.v[i] = if first(&model, i) { [V, 0.0, 0.0] } else { [-V, 0.0, 0.0] };
+        model.v[i] = if first(&model, i) {
+            [V, 0.0, 0.0]
+        } else {
+            [-V, 0.0, 0.0]
+        };
     }
-    assert!(model.parts.len() >= 3, "{} parts: the 2-thread run would be serial", model.parts.len());
+    assert!(
+        model.parts.len() >= 3,
+        "{} parts: the 2-thread run would be serial",
+        model.parts.len()
+    );
     let max = (4.0 * GAP / (2.0 * V) / dt) as usize + 20_000;
     let runs: Vec<Collision> = [1, 2]
         .into_iter()
@@ -220,7 +229,11 @@ fn two_fragments_thrown_at_each_other_rebound_works() {
         .collect();
     let r = &runs[0];
     let tets = model.tets.len();
-    let altitude = model.geo.iter().map(|g| g.min_altitude()).fold(f64::INFINITY, f64::min);
+    let altitude = model
+        .geo
+        .iter()
+        .map(|g| g.min_altitude())
+        .fold(f64::INFINITY, f64::min);
     let crossing = L / Scene::default().elastic().wave_speed();
     println!(
         "collision: smallest tet altitude {altitude:.3e} mm (cap {:.1e}); contact {:.3e} s, {:.1} wave crossings of a block",
@@ -228,7 +241,10 @@ fn two_fragments_thrown_at_each_other_rebound_works() {
         r.touching as f64 * dt,
         r.touching as f64 * dt / crossing
     );
-    assert!(PARAMS.depth <= 0.25 * altitude, "the cap is not well below the tets");
+    assert!(
+        PARAMS.depth <= 0.25 * altitude,
+        "the cap is not well below the tets"
+    );
     let mass: f64 = model.total_mass();
     println!(
         "collision: {tets} tets, {} parts, dt {dt:.3e} s; {} steps in contact, at most {} pairs, {} builds; \
@@ -252,7 +268,11 @@ fn two_fragments_thrown_at_each_other_rebound_works() {
     // mu = M/4 the reduced mass of the two blocks of M/2.
     let estimate = 2.0 * V / (r.most as f64 * PARAMS.penalty / (0.25 * mass)).sqrt();
     assert!(r.deepest <= 0.1 * PARAMS.depth, "deepest {}", r.deepest);
-    assert!(r.deepest <= 10.0 * estimate, "deepest {} against {estimate}", r.deepest);
+    assert!(
+        r.deepest <= 10.0 * estimate,
+        "deepest {} against {estimate}",
+        r.deepest
+    );
 }
 
 /// Steps `model` `steps` times at `dt`, the top driven at `v_top`, by
@@ -304,10 +324,17 @@ fn an_intact_block_feels_no_contact_works() {
             c.builds(),
             with.elongation()
         );
-        assert!(c.candidates() > 0 && c.refused() > 0, "the rule was not exercised");
+        assert!(
+            c.candidates() > 0 && c.refused() > 0,
+            "the rule was not exercised"
+        );
         assert!(a == b, "contact changed an intact model");
-        let damaged = (0..with.cohesive.len()).filter(|e| with.cohesive.damaged(*e)).count();
-        let failed = (0..with.cohesive.len()).filter(|e| with.cohesive.failed(*e)).count();
+        let damaged = (0..with.cohesive.len())
+            .filter(|e| with.cohesive.damaged(*e))
+            .count();
+        let failed = (0..with.cohesive.len())
+            .filter(|e| with.cohesive.failed(*e))
+            .count();
         println!("  {damaged} cohesive elements damaged, {failed} failed");
         assert_eq!(failed, 0, "the load broke the block");
     }
@@ -330,7 +357,10 @@ fn bad_parameters_are_refused_by_name_works() {
             _ => p.depth = bad,
         }
         let err = Contact::new(&model.x0, &model.tets, p).unwrap_err();
-        assert!(matches!(err, ContactError::Parameter(f, _) if f == field), "{err}");
+        assert!(
+            matches!(err, ContactError::Parameter(f, _) if f == field),
+            "{err}"
+        );
         assert!(err.to_string().contains(field), "{err}");
     }
 }
@@ -374,7 +404,11 @@ fn contact_cost() {
         "collision" => {
             let mut m = two_blocks();
             for i in 0..m.x0.len() {
-                m.v[i] = if first(&m, i) { [V, 0.0, 0.0] } else { [-V, 0.0, 0.0] };
+                m.v[i] = if first(&m, i) {
+                    [V, 0.0, 0.0]
+                } else {
+                    [-V, 0.0, 0.0]
+                };
             }
             (m, 450)
         }

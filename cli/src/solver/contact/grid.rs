@@ -69,7 +69,11 @@ pub fn candidates(
     let limit = CELLS_PER_NODE * x.len() + 64;
     let dims = loop {
         let dims = [0, 1, 2].map(|d| ((hi[d] - lo[d]) / cell) as usize + 1);
-        if dims.iter().try_fold(1usize, |a, n| a.checked_mul(*n)).is_some_and(|c| c <= limit) {
+        if dims
+            .iter()
+            .try_fold(1usize, |a, n| a.checked_mul(*n))
+            .is_some_and(|c| c <= limit)
+        {
             break dims;
         }
         cell *= 2.0;
@@ -103,7 +107,10 @@ pub fn candidates(
         if !flo.iter().chain(fhi).all(|c| c.is_finite()) {
             continue;
         }
-        let (a, b) = ([0, 1, 2].map(|d| coord(flo[d], d)), [0, 1, 2].map(|d| coord(fhi[d], d)));
+        let (a, b) = (
+            [0, 1, 2].map(|d| coord(flo[d], d)),
+            [0, 1, 2].map(|d| coord(fhi[d], d)),
+        );
         for cz in a[2]..=b[2] {
             for cy in a[1]..=b[1] {
                 for cx in a[0]..=b[0] {
@@ -137,7 +144,12 @@ mod tests {
             .collect()
     }
 
-    fn brute(x: &[[f64; 3]], faces: &[[u32; 3]], reach: f64, may: impl Fn(usize, usize) -> bool) -> Vec<[u32; 2]> {
+    fn brute(
+        x: &[[f64; 3]],
+        faces: &[[u32; 3]],
+        reach: f64,
+        may: impl Fn(usize, usize) -> bool,
+    ) -> Vec<[u32; 2]> {
         let mut pairs = Vec::new();
         for (i, p) in x.iter().enumerate() {
             for (f, face) in faces.iter().enumerate() {

@@ -310,7 +310,12 @@ mod tests {
     /// above it.
     fn two_tets(gap: f64) -> (Vec<[f64; 3]>, Vec<[u32; 4]>) {
         // A: below z = 0, its face 0 (nodes 1, 2, 3) in z = 0 normal +z.
-        let a = [[0.2, 0.2, -1.0], [0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]];
+        let a = [
+            [0.2, 0.2, -1.0],
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+        ];
         // B: apex (0.25, 0.25, gap) and a base above it.
         let b = [
             [0.25, 0.25, gap],
@@ -353,7 +358,10 @@ mod tests {
         assert!((e - 0.5 * PARAMS.penalty * 1e-4).abs() <= 1e-15, "{e}");
         // Internal force on the apex: -k 0.01 along z (it is pushed up).
         let f = sink.0[4];
-        assert!((f[2] + PARAMS.penalty * 0.01).abs() <= 1e-12 && f[0] == 0.0 && f[1] == 0.0, "{f:?}");
+        assert!(
+            (f[2] + PARAMS.penalty * 0.01).abs() <= 1e-12 && f[0] == 0.0 && f[1] == 0.0,
+            "{f:?}"
+        );
         let total: Vec<f64> = (0..3).map(|d| sink.0.iter().map(|x| x[d]).sum::<f64>()).collect();
         assert!(total.iter().all(|x| x.abs() <= 1e-15), "{total:?}");
         // The move is below half the skin: no second build; beyond it, one.

@@ -136,7 +136,12 @@ mod tests {
 
     /// The unit tet under z = 0 whose face 0 (nodes 1, 2, 3) is the unit
     /// right triangle in z = 0, normal +z.
-    const TET: [[f64; 3]; 4] = [[0.2, 0.2, -1.0], [0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]];
+    const TET: [[f64; 3]; 4] = [
+        [0.2, 0.2, -1.0],
+        [0.0, 0.0, 0.0],
+        [1.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0],
+    ];
 
     /// [`touch`] of face `k` of a tet given by its corners.
     fn touch_tet(p: [f64; 3], tet: [[f64; 3]; 4], k: usize, depth: f64) -> Option<Touch> {
@@ -166,7 +171,9 @@ mod tests {
         let (f, face) = t.forces(k);
         // Internal force k g n: the node accelerates along +n.
         assert!(f[2] < 0.0 && f[0] == 0.0 && f[1] == 0.0);
-        let sum: Vec<f64> = (0..3).map(|d| f[d] + face.iter().map(|x| x[d]).sum::<f64>()).collect();
+        let sum: Vec<f64> = (0..3)
+            .map(|d| f[d] + face.iter().map(|x| x[d]).sum::<f64>())
+            .collect();
         assert!(sum.iter().all(|s| s.abs() <= 1e-15 * k * 1e-3), "{sum:?}");
         // Zero moment about the origin.
         let pts = [p, TET[1], TET[2], TET[3]];

@@ -90,7 +90,9 @@ impl Surfaces {
         let mut faces: Vec<u32> = Vec::new();
         let mut i = 0;
         while i < keyed.len() {
-            let j = (i..keyed.len()).find(|&j| keyed[j].0 != keyed[i].0).unwrap_or(keyed.len());
+            let j = (i..keyed.len())
+                .find(|&j| keyed[j].0 != keyed[i].0)
+                .unwrap_or(keyed.len());
             if j == i + 1 {
                 faces.push(keyed[i].1);
             }
@@ -124,7 +126,10 @@ impl Surfaces {
         let tet: Vec<u32> = faces.iter().map(|f| f / 4).collect();
         let corners = tet.iter().map(|t| tets[*t as usize]).collect();
         let side = faces.iter().map(|f| (f % 4) as u8).collect();
-        let around = tet.iter().map(|t| tets[*t as usize].map(|v| class_of[v as usize])).collect();
+        let around = tet
+            .iter()
+            .map(|t| tets[*t as usize].map(|v| class_of[v as usize]))
+            .collect();
         let faces = faces
             .iter()
             .map(|f| {
