@@ -314,6 +314,11 @@ fn an_intact_block_feels_no_contact_works() {
         let a = drive(&mut plain.clone(), dt, v, steps, None);
         let b = drive(&mut with, dt, v, steps, Some(&mut probe));
         let c = &probe.contact;
+        let dt_with = time_step(&scene, &with).dt;
+        println!(
+            "  stable step with the contact {:.4} of the step without",
+            dt_with / dt
+        );
         println!(
             "intact, v_top {v}: {} tets, {steps} steps, {} surface faces, {} candidate pairs, {} refused by the rule, \
              {} builds, none touching; elongation {:.3e} mm",

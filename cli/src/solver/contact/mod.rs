@@ -229,6 +229,10 @@ impl Contributor for Contact {
         let mut deepest = 0.0f64;
         for &[i, f] in self.pairs.as_deref().unwrap_or(&[]) {
             let (f, face) = (f as usize, s.faces[f as usize]);
+            let (p, normal) = (self.x[i as usize], self.normals[f]);
+            if narrow::behind(p, self.x[face[0] as usize], normal, depth).is_none() {
+                continue;
+            }
             let side = s.side[f] as usize;
             let apex = || {
                 let v = s.corners[f][side] as usize;
@@ -236,8 +240,7 @@ impl Contributor for Contact {
                 [x[0] + d[0], x[1] + d[1], x[2] + d[2]]
             };
             let at = face.map(|v| self.x[v as usize]);
-            let normal = self.normals[f];
-            let Some(t) = narrow::touch(self.x[i as usize], at, normal, side, apex, depth) else {
+            let Some(t) = narrow::touch(p, at, normal, side, apex, depth) else {
                 continue;
             };
             let (on_node, on_face) = t.forces(k);

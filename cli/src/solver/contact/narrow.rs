@@ -81,6 +81,16 @@ pub fn normal(face: [[f64; 3]; 3]) -> [f64; 3] {
     plane(face).unwrap_or([f64::NAN; 3])
 }
 
+/// The gap `g = n . (p - a)` of the node at `p` behind the face through
+/// `a` with unit normal `n`, if `-depth < g < 0`: the first test of
+/// [`touch`], which most candidate pairs fail, on the face's first corner
+/// alone.
+#[inline]
+pub fn behind(p: [f64; 3], a: [f64; 3], normal: [f64; 3], depth: f64) -> Option<f64> {
+    let gap = dot(normal, sub(p, a));
+    (gap < 0.0 && gap > -depth).then_some(gap)
+}
+
 /// Whether the node at `p` touches face `k` of a tet (see the module
 /// docs), the face's corners at `face` (in the order of
 /// [`FACE_NODES`]`[k]`), its unit normal `normal` ([`normal`]) and the
@@ -96,10 +106,7 @@ pub fn touch(
     apex: impl FnOnce() -> [f64; 3],
     depth: f64,
 ) -> Option<Touch> {
-    let gap = dot(normal, sub(p, face[0]));
-    if !(gap < 0.0 && gap > -depth) {
-        return None;
-    }
+    let gap = behind(p, face[0], normal, depth)?;
     let mut tet = [apex(); 4];
     for (i, x) in FACE_NODES[k].iter().zip(face) {
         tet[*i] = x;
