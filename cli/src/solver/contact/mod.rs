@@ -91,7 +91,7 @@ pub struct Contact {
     /// Current positions of the surface nodes (mm), scratch.
     x: Vec<[f64; 3]>,
     /// Current unit normals of the surface faces, scratch
-    /// ([`narrow::normal`]; only those of [`Contact::used`] are taken).
+    /// ([`narrow::normal`]; only those of the faces in `used` are taken).
     normals: Vec<[f64; 3]>,
     /// The faces in some candidate pair, ascending.
     used: Vec<u32>,
