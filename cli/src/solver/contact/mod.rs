@@ -46,7 +46,8 @@
 //!
 //! Limits: the node numbering is the model's at construction, so a model
 //! rebuilt by extrinsic insertion (which renumbers its nodes) needs a new
-//! `Contact`; no friction.
+//! `Contact` (a node count that changed is refused by its
+//! `add_forces`); no friction.
 
 pub mod grid;
 pub mod narrow;
@@ -214,7 +215,18 @@ impl Contributor for Contact {
     /// ([`narrow::touch`]), in (node, face) order; the broad phase rebuilt
     /// first if some node moved more than half the skin. The energy is
     /// `sum k g^2 / 2` over the touching pairs.
+    ///
+    /// Panics if `u` has not the node count the contact was built for (a
+    /// model rebuilt by extrinsic insertion renumbers its nodes: the
+    /// contact would push the wrong ones).
     fn add_forces(&mut self, u: &[[f64; 3]], force: &mut dyn NodeForceSink, energy: bool) -> f64 {
+        assert_eq!(
+            u.len(),
+            self.x0.len(),
+            "contact built for {} nodes, the model has {}: build a new one after a rebuild",
+            self.x0.len(),
+            u.len()
+        );
         if self.positions(u) {
             self.build(u);
         }
@@ -374,6 +386,16 @@ mod tests {
         }
         c.add_forces(&u, &mut sink, false);
         assert_eq!((c.builds(), c.active()), (2, 1));
+    }
+
+    #[test]
+    #[should_panic(expected = "contact built for 8 nodes")]
+    fn a_renumbered_model_is_refused_works() {
+        let (x0, mut tets) = two_tets(0.01);
+        orient(&x0, &mut tets);
+        let mut c = Contact::new(&x0, &tets, PARAMS).unwrap();
+        let mut sink = Sink(vec![[0.0; 3]; 9]);
+        c.add_forces(&[[0.0; 3]; 9], &mut sink, false);
     }
 
     #[test]
