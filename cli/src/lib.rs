@@ -10,6 +10,7 @@ pub mod allocator;
 pub mod bench_command;
 pub mod checkpoint;
 pub mod disjoint_sets;
+pub mod disk_stress;
 pub mod drive;
 pub mod error;
 pub mod flaws;

@@ -299,7 +299,8 @@ pub fn disk_text(s: &Summary) -> String {
          P_max {:.4} N at approach {:.4e} mm: sigma_t = 2 P_max / (pi D t) = {:.2} MPa; stop: {:?}\n\
          damaged {} / failed {} facets; diametral offset (mean |x| / R of failed facets) {:.3}, {} within R/4 of x = 0, \
          {} under the platens (|z| > 0.8 R); {} fragments\n\
-         platens' work {:.4e} N mm, integral of P d(approach) {:.4e} N mm; max balance error {:.3} % ({:.3} % to the peak)",
+         platens' work {:.4e} N mm, integral of P d(approach) {:.4e} N mm; max balance error {:.3} % ({:.3} % to the peak)\n\
+         Weibull (Hertz field): V_eff / V = {:.4}; weakest-link scaling predicts sigma_t = {:.3} x the [specimen] bar's direct tensile strength",
         d.diameter,
         d.thickness,
         d.h,
@@ -328,6 +329,8 @@ pub fn disk_text(s: &Summary) -> String {
         d.load_work,
         100.0 * s.max_balance_error,
         100.0 * s.max_balance_error_to_peak,
+        d.weibull_effective_volume,
+        d.weibull_ratio_to_bar,
     )
 }
 

@@ -108,6 +108,13 @@ impl Default for Scene {
     }
 }
 
+/// `cohesive.shear_friction` of the default disk scene (above 1/sqrt(3),
+/// docs/theory.md#pressure-dependent-shear-onset).
+pub const DISK_SHEAR_FRICTION: f64 = 0.6;
+
+/// The default disk's cohesive slab, |z| <= this x R.
+pub const DISK_COHESIVE_SLAB: f64 = 0.8;
+
 impl Scene {
     /// The built-in default disk scene (`hfdem run --disk`): the default
     /// scene's material, law and strengths on the default `[disk]`
@@ -115,11 +122,26 @@ impl Scene {
     /// the load has fallen to half its peak (`loading.stop_fraction =
     /// 0.5`), results in `out-disk`.
     pub fn default_disk() -> Self {
+        let disk = DiskScene::default();
         let mut s = Scene {
-            disk: Some(DiskScene::default()),
+            disk: Some(disk),
             ..Scene::default()
         };
         s.output.dir = "out-disk".into();
+        // The paper's law breaks a disk in shear, at the contact and at the
+        // centre (docs/theory.md#pressure-dependent-shear-onset): tau_0 =
+        // 2 sigma_0 and the Mohr-Coulomb onset with mu = 0.6 let the
+        // centre split in tension, and the tets under the platens (|z| >
+        // 0.8 R, where the platens load single rim nodes) stay elastic, as
+        // bearing strips or curved jaws spread the load in the test.
+        s.cohesive.shear_strength = 2.0 * s.cohesive.normal_strength;
+        s.cohesive.shear_friction = DISK_SHEAR_FRICTION;
+        let r = 0.5 * disk.diameter;
+        s.cohesive.region = crate::insertion::Region::Slab {
+            axis: 2,
+            lo: -DISK_COHESIVE_SLAB * r,
+            hi: DISK_COHESIVE_SLAB * r,
+        };
         // The split halves stay pressed by the platens: the load falls
         // to about half its peak once the disk has split, not to 5 %.
         s.loading.stop_fraction = 0.5;

@@ -25,6 +25,8 @@ use std::time::Instant;
 
 use serde::Serialize;
 
+use crate::disk_stress;
+
 use super::damage::count_damage;
 use super::fracture::fracture;
 use super::progress::Progress;
@@ -65,6 +67,10 @@ pub struct DiskRow {
     /// computed at this row.
     pub energy: Option<EnergyRow>,
 }
+
+/// Rings of the polar grid of the Weibull effective volume (converged to
+/// 1e-3 at 200, `disk_stress` tests).
+const WEIBULL_RINGS: usize = 400;
 
 /// What a disk run reports besides the tension summary's fields
 /// (`summary.json`, block `disk`).
@@ -108,6 +114,13 @@ pub struct DiskReport {
     pub failed_near_diameter: usize,
     /// Failed facets with |z| > 0.8 R, under the platens.
     pub failed_under_platens: usize,
+    /// The disk's Weibull effective volume over its volume at the scene's
+    /// `weibull.modulus` m (the Hertz field, [`crate::disk_stress`]).
+    pub weibull_effective_volume: f64,
+    /// What weakest-link scaling with that m predicts for sigma_t over
+    /// the direct-tension strength of the scene's `[specimen]` bar,
+    /// `(V_bar / V_eff)^(1/m)`.
+    pub weibull_ratio_to_bar: f64,
 }
 
 /// What a finished disk run hands back.
@@ -351,6 +364,8 @@ pub fn run_disk(scene: &Scene, progress: &mut dyn Progress, write: bool) -> Resu
 
     let r = 0.5 * d;
     let (offset, near, under) = diametral(&model, &cmesh, r);
+    let m = scene.weibull.modulus;
+    let bar = scene.specimen.lx * scene.specimen.ly * scene.specimen.lz;
     let (damaged, failed) = count_damage(&model);
     let report = DiskReport {
         diameter: d,
@@ -370,6 +385,8 @@ pub fn run_disk(scene: &Scene, progress: &mut dyn Progress, write: bool) -> Resu
         diametral_offset: offset,
         failed_near_diameter: near,
         failed_under_platens: under,
+        weibull_effective_volume: disk_stress::effective_volume_ratio(m, WEIBULL_RINGS),
+        weibull_ratio_to_bar: disk_stress::strength_ratio(m, PI * r * r * t, bar, WEIBULL_RINGS),
     };
     let area = d * t;
     let fracture = fracture(&model, &cmesh, area, dt);
