@@ -305,6 +305,8 @@ fn mesh_stats_json(
         h,
         seed,
         structured,
+        disk_diameter: None,
+        disk_thickness: None,
         mesh,
         vtu: None,
         json: true,
