@@ -31,7 +31,7 @@ use serde::{Deserialize, Serialize};
 pub use cohesive::{
     CohesiveScene, InsertedLaw, Insertion, Integration, MixedModeScene, PenaltyModel, SofteningScene,
 };
-pub use disk::DiskScene;
+pub use disk::{DiskScene, Jaw};
 pub use flaws::{FlawScene, StrengthModel};
 pub use loading::{Ends, InitialVelocity, Loading};
 pub use material::Material;

@@ -6,8 +6,10 @@
 //! tension run's summary has no `disk` block.
 //!
 //! Geometry: a disk of D = 2 mm, t = 1 mm (t / D = 0.5, the ISRM ratio),
-//! h = 0.25 mm (2908 tets, every interior facet cohesive), axis y, loaded
-//! along z. Table 1 material and law, Weibull m0 = 10, seed 1.
+//! h = 0.25 mm (2908 tets, every interior facet cohesive: the default
+//! disk scene's slab, |z| <= 1.6 mm, covers this disk), axis y, loaded
+//! along z. Table 1 material, the default disk scene's law (tau_0 = 2
+//! sigma_0, shear friction 0.6), Eq. (8) strengths, seed 1.
 //!
 //! Loading: two flat platens closing at 100 mm/s (50 mm/s each; the peak
 //! at an approach of about 6 um, 6e-5 s, some 150 wave transits of the
@@ -29,7 +31,7 @@
 //!   threads (the platens are serial, in node order).
 
 use hfdem::run::{Quiet, StopReason, run, run_disk};
-use hfdem::scene::{DiskScene, Scene};
+use hfdem::scene::{DiskScene, Jaw, Scene};
 
 fn small() -> Scene {
     let mut s = Scene::default_disk();
@@ -183,6 +185,11 @@ fn bad_disk_fields_are_refused_by_name_works() {
         .unwrap_err()
         .to_string();
     assert!(e.contains("radius"), "{e}");
+    // So is a jaw it does not know, naming the line.
+    let e = Scene::from_toml("[disk]\ndiameter = 2.0\njaw = \"curved\"\n", "x.toml".as_ref())
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("x.toml:3") && e.contains("curved"), "{e}");
     // A scene without [disk] is no disk run.
     let e = run_disk(&Scene::default(), &mut Quiet, false)
         .unwrap_err()
@@ -202,4 +209,32 @@ fn tension_summary_has_no_disk_block_works() {
     // Nor does the tension scene as written.
     let scene = serde_json::to_value(&s).unwrap();
     assert!(scene.get("disk").is_none(), "{scene}");
+}
+
+/// A conforming jaw touches every node of its arc from the start, so early
+/// in the loading (approach 0.2 um, strain 1e-4 of D, a tenth of the flat
+/// platen's first contact zone) it carries far more load than a flat
+/// platen, which touches only the node farthest out and gains nodes as the
+/// rim flattens; both book their work alike.
+#[test]
+fn conforming_jaw_loads_its_whole_arc_from_the_start_works() {
+    let early = |jaw: Jaw| {
+        let mut s = small();
+        s.loading.end_strain = 1e-4;
+        s.disk = s.disk.map(|d| DiskScene { jaw, ..d });
+        on_threads(&s, 1)
+    };
+    let (flat, conforming) = (early(Jaw::Flat), early(Jaw::Conforming));
+    let last = |r: &hfdem::run::DiskResult| r.rows.last().map(|row| row.load).unwrap();
+    let (pf, pc) = (last(&flat), last(&conforming));
+    println!(
+        "load at approach 2e-4 mm: flat {pf:.4} N, conforming {pc:.4} N ({:.2}x)",
+        pc / pf
+    );
+    assert!(pf > 0.0 && pc > 2.0 * pf, "flat {pf}, conforming {pc}");
+    for r in [&flat, &conforming] {
+        let d = r.summary.disk.unwrap();
+        assert_eq!(r.summary.stop, StopReason::EndStrain);
+        assert!((d.load_work - d.platen_work).abs() <= 1e-9 * d.platen_work.abs().max(1e-30));
+    }
 }

@@ -38,7 +38,7 @@ use crate::Error;
 use crate::insertion::{CohesiveMesh, insert};
 use crate::mesh::{DiskSpec, FACE_NODES, disk_mesh, on_rim, triangle_area_normal};
 use crate::output::{self, Curve, EnergyRow, PlotSpec};
-use crate::scene::{DiskScene, Scene};
+use crate::scene::{DiskScene, Jaw, Scene};
 use crate::solver::Model;
 use crate::solver::platen::{Platen, PlatenSpec};
 
@@ -185,6 +185,13 @@ fn platens(
         // The plane n . x = c with n = (0, 0, -sign): touching the
         // outermost node.
         let offset = x0.iter().map(|x| -sign * x[2]).fold(f64::INFINITY, f64::min);
+        // A conforming jaw: each node's reference height moved onto the
+        // plane, so that every node of the arc starts at gap 0 (the jaw's
+        // face follows the rim; the tangential positions are kept).
+        let x0: Vec<[f64; 3]> = match disk.jaw {
+            Jaw::Flat => x0,
+            Jaw::Conforming => x0.iter().map(|x| [x[0], x[1], -sign * offset]).collect(),
+        };
         let platen_spec = PlatenSpec {
             normal: [0.0, 0.0, -sign],
             offset,

@@ -31,6 +31,30 @@ pub struct DiskScene {
     /// Half-angle of the loading arc (degrees): the rim nodes within it of
     /// a pole (z = +-R) are the ones its platen may touch.
     pub loading_arc_deg: f64,
+    /// The platens' face: `"flat"` (default; it first touches the rim
+    /// node farthest out, and the contact grows with the load) or
+    /// `"conforming"` (a jaw shaped to the rim over the loading arc: every
+    /// node of the arc touches from the start, so the load is spread over
+    /// the arc as curved jaws spread it).
+    #[serde(skip_serializing_if = "Jaw::is_flat")]
+    pub jaw: Jaw,
+}
+
+/// The shape of a disk platen's face (see [`DiskScene::jaw`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Jaw {
+    /// A flat platen.
+    #[default]
+    Flat,
+    /// A jaw conforming to the rim over the loading arc.
+    Conforming,
+}
+
+impl Jaw {
+    fn is_flat(&self) -> bool {
+        *self == Jaw::Flat
+    }
 }
 
 impl Default for DiskScene {
@@ -44,6 +68,7 @@ impl Default for DiskScene {
             stiffness_alpha: 1.0,
             tangent_ratio: 0.5,
             loading_arc_deg: 15.0,
+            jaw: Jaw::Flat,
         }
     }
 }
