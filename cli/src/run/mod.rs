@@ -231,11 +231,7 @@ fn simulate<T: Real>(
         tets: model.tets.len(),
         nodes: model.x0.len(),
         cohesive: model.cohesive.len(),
-        mean_facet_area: if cmesh.cohesive.is_empty() {
-            0.0
-        } else {
-            cmesh.cohesive.iter().map(|c| c.area).sum::<f64>() / cmesh.cohesive.len() as f64
-        },
+        mean_facet_area: summary::mean_facet_area(&cmesh),
         size: model.size,
         time_step: ts,
         steps: end.step,

@@ -33,6 +33,7 @@ use super::progress::Progress;
 use super::setup::{build_model, time_step};
 use super::snapshots::write_snapshot;
 use super::stop::StopReason;
+use super::summary;
 use super::summary::Summary;
 use crate::Error;
 use crate::insertion::{CohesiveMesh, insert};
@@ -403,11 +404,7 @@ pub fn run_disk(scene: &Scene, progress: &mut dyn Progress, write: bool) -> Resu
         tets: model.tets.len(),
         nodes: model.x0.len(),
         cohesive: model.cohesive.len(),
-        mean_facet_area: if cmesh.cohesive.is_empty() {
-            0.0
-        } else {
-            cmesh.cohesive.iter().map(|c| c.area).sum::<f64>() / cmesh.cohesive.len() as f64
-        },
+        mean_facet_area: summary::mean_facet_area(&cmesh),
         size: model.size,
         time_step: ts,
         steps: step,
@@ -494,14 +491,7 @@ fn write_disk_outputs(
 ) -> Result<(), Error> {
     let dir = &scene.output.dir;
     output::write_text(dir, "load_displacement.csv", &disk_csv(rows))?;
-    #[derive(Serialize)]
-    struct Doc<'a> {
-        scene: &'a Scene,
-        summary: &'a Summary,
-    }
-    let json = serde_json::to_string_pretty(&Doc { scene, summary })
-        .map_err(|e| Error::io(dir, std::io::Error::other(e)))?;
-    output::write_text(dir, "summary.json", &json)?;
+    summary::write_summary_json(dir, scene, summary)?;
     if scene.output.vtu {
         let name = write_snapshot(dir, 0, model, cmesh)?;
         crate::vtu::write_pvd(&dir.join("snapshots.pvd"), &[(time, name.as_str())])?;

@@ -133,6 +133,29 @@ pub struct Crack {
     pub mean_abs_nz: f64,
 }
 
+/// `summary.json` in `dir`: the scene and the summary (tension and disk
+/// runs alike).
+pub(crate) fn write_summary_json(dir: &Path, scene: &Scene, summary: &Summary) -> Result<(), Error> {
+    #[derive(Serialize)]
+    struct Doc<'a> {
+        scene: &'a Scene,
+        summary: &'a Summary,
+    }
+    let json = serde_json::to_string_pretty(&Doc { scene, summary })
+        .map_err(|e| Error::io(dir, std::io::Error::other(e)))?;
+    output::write_text(dir, "summary.json", &json)?;
+    Ok(())
+}
+
+/// The mean area of the cohesive mesh's facets (mm^2; 0 without any).
+pub(crate) fn mean_facet_area(cmesh: &crate::insertion::CohesiveMesh) -> f64 {
+    if cmesh.cohesive.is_empty() {
+        0.0
+    } else {
+        cmesh.cohesive.iter().map(|c| c.area).sum::<f64>() / cmesh.cohesive.len() as f64
+    }
+}
+
 /// Writes a run's files to `dir`: the stress-strain CSV, `summary.json`
 /// (scene and summary), the `.pvd` series of `snapshots` (time, file
 /// name) if any, and the stress-strain plot if the scene asks for it.
@@ -144,14 +167,7 @@ pub fn write_outputs(
     snapshots: &[(f64, String)],
 ) -> Result<(), Error> {
     output::write_text(dir, "stress_strain.csv", &output::rows_csv(rows))?;
-    #[derive(Serialize)]
-    struct Doc<'a> {
-        scene: &'a Scene,
-        summary: &'a Summary,
-    }
-    let json = serde_json::to_string_pretty(&Doc { scene, summary })
-        .map_err(|e| Error::io(dir, std::io::Error::other(e)))?;
-    output::write_text(dir, "summary.json", &json)?;
+    write_summary_json(dir, scene, summary)?;
     if !snapshots.is_empty() {
         let list: Vec<(f64, &str)> = snapshots.iter().map(|(t, n)| (*t, n.as_str())).collect();
         crate::vtu::write_pvd(&dir.join("snapshots.pvd"), &list)?;
