@@ -63,12 +63,9 @@ pub(crate) fn block_pass<T: Real, const ENERGY: bool, S: Simd>(
     let mut owned = [Lanes::ZERO; 4];
     if ENERGY {
         for (l, link) in slow_work.links.iter().skip(first).take(count).enumerate() {
+            // 1 or 0 without a branch (which the random ownership mispredicts).
             for (f, o) in owned.iter_mut().enumerate() {
-                o.0[l] = if link.owner & (1 << f) != 0 {
-                    T::ONE
-                } else {
-                    T::ZERO
-                };
+                o.0[l] = T::from_f64(f64::from((link.owner >> f) & 1));
             }
         }
     }
@@ -100,32 +97,44 @@ pub(crate) fn block_pass<T: Real, const ENERGY: bool, S: Simd>(
     store_corners::<T, S>(simd, &f, io.force);
     // The tets whose forces are complete (no slow face) update their
     // nodes now; the others in the second pass.
+    // The lanes with slow faces, one bit each: the loops below visit the
+    // set (or clear) bits in lane order, without a branch per lane that
+    // the scattered damage would mispredict.
+    let slow_lanes = slow
+        .iter()
+        .enumerate()
+        .fold(0u32, |m, (l, bits)| m | (u32::from(*bits != 0) << l));
     if let Some(up) = update.as_mut() {
-        for (l, bits) in slow.iter().enumerate() {
-            if *bits == 0 {
-                up.tet::<T, S>(simd, l, io.force);
-            }
+        for l in set_bits(!slow_lanes & ((1 << LANES) - 1)) {
+            up.tet::<T, S>(simd, l, io.force);
         }
         up.constrain(&slow);
     }
     if all_fast {
         return;
     }
-    for (l, bits) in slow.iter().enumerate().take(count) {
-        if *bits == 0 {
-            continue;
-        }
+    for l in set_bits(slow_lanes & ((1 << count) - 1)) {
         out.slow_tets += 1;
-        let Some(link) = slow_work.links.get(first + l) else {
+        let (Some(link), Some(bits)) = (slow_work.links.get(first + l), slow.get(l)) else {
             continue;
         };
-        for face in 0..4 {
-            if bits & link.owner & (1 << face) != 0 {
-                let e = link.element[face] as usize;
-                slow_element(slow_work.own, slow_work.cross, s, e, ENERGY, out);
-            }
+        for face in set_bits(u32::from(bits & link.owner)) {
+            let e = link.element[face] as usize;
+            slow_element(slow_work.own, slow_work.cross, s, e, ENERGY, out);
         }
     }
+}
+
+/// The indices of the set bits of `m`, lowest first.
+#[inline(always)]
+pub(crate) fn set_bits(mut m: u32) -> impl Iterator<Item = usize> {
+    core::iter::from_fn(move || {
+        (m != 0).then(|| {
+            let i = m.trailing_zeros() as usize;
+            m &= m - 1;
+            i
+        })
+    })
 }
 
 /// What [`block_forces`] returns.

@@ -2,6 +2,7 @@
 
 use hfdem_kernel::Real;
 
+use super::block::set_bits;
 use super::{ELEMENT_NODES, FACE, FaceLinks, NONE, TetBlock};
 use crate::solver::central_difference::NodeUpdate;
 use crate::solver::lanes::LANES;
@@ -33,26 +34,33 @@ pub fn second_pass<T: Real>(
     elastic: &[bool],
     limit2: &[T],
 ) {
-    // The slow tets, found eight slow-bit bytes at a time (few are set).
-    let (groups, _) = w.slow.as_chunks::<8>();
-    let candidates = groups
-        .iter()
-        .enumerate()
-        .filter(|(_, g)| u64::from_ne_bytes(**g) != 0)
-        .flat_map(|(i, _)| 8 * i..8 * i + 8)
-        .chain(8 * groups.len()..w.slow.len());
-    for t in candidates {
-        let (Some(bits), Some(link)) = (w.slow.get(t), w.links.get(t)) else {
+    // The slow tets in order, found eight slow-bit bytes at a time (few
+    // are set), then bit by bit: no branch per tet or face that the
+    // scattered damage would mispredict.
+    let slow = w.slow;
+    let (groups, tail) = slow.as_chunks::<8>();
+    let group_tets = groups.iter().enumerate().flat_map(|(i, g)| {
+        let word = u64::from_le_bytes(*g);
+        // One bit per byte that is not zero, at the byte's lowest bit.
+        let mut any = 0u32;
+        for b in 0..8 {
+            any |= u32::from((word >> (8 * b)) & 0xff != 0) << b;
+        }
+        set_bits(any).map(move |b| 8 * i + b)
+    });
+    let tail_tets = (8 * groups.len()..8 * groups.len() + tail.len()).filter(|t| slow.get(*t) != Some(&0));
+    for t in group_tets.chain(tail_tets) {
+        let (Some(bits), Some(link)) = (slow.get(t), w.links.get(t)) else {
             continue;
         };
-        if *bits == 0 {
-            continue;
-        }
-        for (face, (corners, (element, pick))) in
-            FACE.iter().zip(link.element.iter().zip(&link.pick)).enumerate()
-        {
+        for face in set_bits(u32::from(*bits & 0xf)) {
+            let (Some(corners), Some(element), Some(pick)) =
+                (FACE.get(face), link.element.get(face), link.pick.get(face))
+            else {
+                continue;
+            };
             let e = *element as usize;
-            if bits & (1 << face) == 0 || *element == NONE {
+            if *element == NONE {
                 continue;
             }
             for (j, c) in corners.iter().enumerate() {
