@@ -99,12 +99,14 @@ impl<T: Real> CohesiveLaw<T> {
         // openings whose square overflows.
         let dn = opening.normal.max(T::ZERO);
         let de2 = dn * dn + opening.shear1 * opening.shear1 + opening.shear2 * opening.shear2;
-        if de2 < onset_min * onset_min
-            && opening.normal.is_finite()
-            && old.damage <= T::ZERO
-            && old.max_opening < onset_min
-            && strength <= limit
-            && strength >= min_strength
+        // `&`, not `&&`: one branch on the six comparisons, which a
+        // damaged point would otherwise mispredict one by one.
+        if (de2 < onset_min * onset_min)
+            & opening.normal.is_finite()
+            & (old.damage <= T::ZERO)
+            & (old.max_opening < onset_min)
+            & (strength <= limit)
+            & (strength >= min_strength)
         {
             return Update {
                 traction: self.traction_at(T::ZERO, scale, opening),

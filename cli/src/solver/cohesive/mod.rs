@@ -350,7 +350,7 @@ pub fn forces_by<T: Real, const B: usize>(
                 for g in 0..POINTS {
                     let st = new[POINTS * k + g];
                     chunk.state[POINTS * e + g] = st;
-                    elastic &= st.damage <= T::ZERO && st.max_opening * st.max_opening < chunk.limit2[e];
+                    elastic &= (st.damage <= T::ZERO) & (st.max_opening * st.max_opening < chunk.limit2[e]);
                     if energy {
                         let o = &opening[POINTS * k + g];
                         let stored = match law {
@@ -417,7 +417,7 @@ pub fn forces_reference<T: Real + hfdem_kernel::nalgebra::Scalar>(
         let mut elastic = true;
         for (g, st) in r.state.iter().enumerate() {
             chunk.state[POINTS * e + g] = *st;
-            elastic &= st.damage <= T::ZERO && st.max_opening * st.max_opening < chunk.limit2[e];
+            elastic &= (st.damage <= T::ZERO) & (st.max_opening * st.max_opening < chunk.limit2[e]);
             counts.rejected += usize::from(r.status[g] != PointStatus::Ok);
         }
         chunk.elastic[e] = elastic;

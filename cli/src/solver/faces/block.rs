@@ -155,7 +155,8 @@ impl<T: Real> BlockForces<T> {
     fn slow(&self) -> [u8; LANES] {
         let all = self.fast[0] * self.fast[1] * self.fast[2] * self.fast[3];
         let mut bits = [0; LANES];
-        if all.0.iter().all(|v| *v == T::ONE) {
+        // One branch for the four lanes (`all` would take one per lane).
+        if all.0.iter().fold(true, |fast, v| fast & (*v == T::ONE)) {
             return bits;
         }
         for (face, fast) in self.fast.iter().enumerate() {
