@@ -295,3 +295,20 @@ fn slow_element<'a, T: Real>(
     out.energy.damaged_closed += en.damaged_closed;
     out.rejected += counts.rejected;
 }
+
+#[cfg(test)]
+mod tests {
+    use super::set_bits;
+
+    #[test]
+    fn set_bits_visits_every_set_bit_lowest_first_works() {
+        assert_eq!(set_bits(0).count(), 0);
+        assert_eq!(set_bits(0b1011).collect::<Vec<_>>(), [0, 1, 3]);
+        assert_eq!(set_bits(1 << 31).collect::<Vec<_>>(), [31]);
+        // Every mask of four lanes: the bits it has, in order.
+        for m in 0u32..16 {
+            let want: Vec<usize> = (0..4).filter(|l| m & (1 << l) != 0).collect();
+            assert_eq!(set_bits(m).collect::<Vec<_>>(), want, "{m:#06b}");
+        }
+    }
+}
